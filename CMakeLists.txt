@@ -1,0 +1,60 @@
+# MockItNow: mock any free or member function of instrumented C++ code.
+cmake_minimum_required(VERSION 3.20)
+project(MockItNow VERSION 0.1.0 LANGUAGES C CXX ASM)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(MOCKITNOW_TOP_LEVEL ON)
+else()
+  set(MOCKITNOW_TOP_LEVEL OFF)
+endif()
+option(MOCKITNOW_BUILD_TESTS "Build MockItNow's tests" ${MOCKITNOW_TOP_LEVEL})
+option(MOCKITNOW_BUILD_EXAMPLES "Build MockItNow's examples" ${MOCKITNOW_TOP_LEVEL})
+
+if(NOT CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(MockItNowPlatform)    # sets MOCKITNOW_ABI and MOCKITNOW_PLATFORM_SOURCES
+include(MockItNowInstrument)  # mockitnow_instrument()
+
+add_library(MockItNow STATIC MockItNow/Session.cpp ${MOCKITNOW_PLATFORM_SOURCES})
+add_library(MockItNow::MockItNow ALIAS MockItNow)
+target_include_directories(MockItNow PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(MockItNow PUBLIC cxx_std_17)
+target_link_libraries(MockItNow PUBLIC ${CMAKE_DL_LIBS})
+# Bind PLT entries at load time so registration can follow them.
+target_link_options(MockItNow INTERFACE "LINKER:-z,now")
+set_target_properties(MockItNow PROPERTIES EXPORT_NAME MockItNow)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS MockItNow EXPORT MockItNowTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY MockItNow/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/MockItNow
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT MockItNowTargets NAMESPACE MockItNow::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow)
+configure_package_config_file(cmake/MockItNowConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfigVersion.cmake
+              cmake/MockItNowInstrument.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow)
+
+if(MOCKITNOW_BUILD_TESTS OR MOCKITNOW_BUILD_EXAMPLES)
+  enable_testing()
+  include(MockItNowTesting)   # GoogleTest for this ABI, emulator for i386
+endif()
+if(MOCKITNOW_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(MOCKITNOW_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

@@ -1,0 +1,459 @@
+// MockItNow::Mocker: one test's mocking session, and the handles it returns.
+//
+// A Mocker lives on the stack of one test. While it is alive, calls to the
+// functions registered with it (on the thread that created it) go to
+// MockItNow; when it is destroyed it verifies that every expected call was
+// made and restores every function. Unregistered functions always run for real.
+#ifndef MOCKITNOW_MOCKER_H_
+#define MOCKITNOW_MOCKER_H_
+
+#include <any>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "MockItNow/Reporter.h"
+#include "MockItNow/internal/core.h"
+#include "MockItNow/internal/typed.h"
+
+namespace MockItNow {
+
+using internal::TypeTag;
+
+// Selects one overload by signature.
+//
+//   REGISTER_OVERLOAD(int(int), Parse);             // free function
+//   REGISTER_OVERLOAD(bool(int) const, Stock::Has); // member function
+template <class Sig>
+Sig* Overload(Sig* fn) {
+  return fn;
+}
+template <class Sig, class C>
+Sig C::*Overload(Sig C::*fn) {
+  return fn;
+}
+
+// Settings on one expectation, whatever its signature (what RECORD returns).
+//
+//   EXPECT_RETURN(db.Query("users", nullptr), 3).IgnoreArg(1).Times(2);
+class CallHandle {
+ public:
+  explicit CallHandle(internal::ExpectationBase* e) : e_(e) {}
+
+  // Accept any value for argument `index` (0-based, `this` not counted).
+  CallHandle& IgnoreArg(std::size_t index) {
+    if (e_) e_->IgnoreArg(index);
+    return *this;
+  }
+  CallHandle& IgnoreArgs() {
+    if (e_) e_->IgnoreArgs();
+    return *this;
+  }
+  // Match argument `index` with a predicate taking the argument's type.
+  template <class F>
+  CallHandle& MatchArg(std::size_t index, F predicate,
+                       std::string description = "<predicate>") {
+    if (e_) e_->MatchArgErased(index, internal::ErasePredicate(std::move(predicate),
+                                                               std::move(description)));
+    return *this;
+  }
+  // Write `value` through out-parameter `index` (pointer or non-const
+  // reference) when the call is replayed; that argument is then not matched.
+  template <class V>
+  CallHandle& SetOut(std::size_t index, V value) {
+    if (e_) e_->SetOutErased(index, std::any(internal::Decay<V>(std::move(value))));
+    return *this;
+  }
+  // Return `value` (checked against the function's return type).
+  template <class V>
+  CallHandle& Return(V value) {
+    if (e_) e_->SetReturnErased(std::any(internal::Decay<V>(std::move(value))));
+    return *this;
+  }
+  template <class E>
+  CallHandle& Throw(E exception) {
+    if (e_) e_->SetThrow(std::make_exception_ptr(std::move(exception)));
+    return *this;
+  }
+  // Run the real function when this call is replayed.
+  CallHandle& CallOriginal() {
+    if (e_) e_->SetCallOriginal();
+    return *this;
+  }
+  CallHandle& Times(unsigned n) {
+    if (e_) e_->min = e_->max = n;
+    return *this;
+  }
+  CallHandle& AtLeast(unsigned n) {
+    if (e_) {
+      e_->min = n;
+      e_->max = ~0u;
+    }
+    return *this;
+  }
+  CallHandle& AnyNumber() {
+    if (e_) {
+      e_->min = 0;
+      e_->max = ~0u;
+    }
+    return *this;
+  }
+  bool valid() const { return e_ != nullptr; }
+  internal::ExpectationBase* get() const { return e_; }
+
+ protected:
+  internal::ExpectationBase* e_;
+};
+
+// The handle EXPECT_RETURN returns: knows the recorded call's return type.
+template <class R>
+class TypedCallHandle : public CallHandle {
+ public:
+  using CallHandle::CallHandle;
+  template <class V>
+  TypedCallHandle& Return(V&& value) {
+    static_assert(!std::is_void_v<R>, "MockItNow: EXPECT_RETURN on a void call; "
+                                      "record it as a plain call instead");
+    if constexpr (!std::is_void_v<R>) {
+      if (!e_) return *this;
+      if (e_->ReturnType() != typeid(TypeTag<R>)) {
+        e_->SetReturnErased(std::any(internal::Decay<V>(std::forward<V>(value))));
+        return *this;
+      }
+      static_cast<internal::ReturnHolder<R>*>(e_->ReturnHolder())
+          ->Set(std::forward<V>(value));
+    }
+    return *this;
+  }
+};
+
+// Returned by Register: sets what unexpected calls of the function do.
+//
+//   REGISTER(Clock::Now).DefaultReturn(1000);   // any call returns 1000
+//   REGISTER(Log::Write).DefaultCallOriginal();  // calls run for real
+template <class F>
+class Registered {
+ public:
+  using Tr = internal::FnTraits<F>;
+  using E = typename Tr::T::E;
+  Registered(internal::Registration* reg) : reg_(reg) {}
+
+  template <class V>
+  Registered& DefaultReturn(V&& value) {
+    Default().Return(std::forward<V>(value));
+    return *this;
+  }
+  template <class X>
+  Registered& DefaultThrow(X exception) {
+    Default().Throw(std::move(exception));
+    return *this;
+  }
+  Registered& DefaultCallOriginal() {
+    Default().CallOriginal();
+    return *this;
+  }
+  template <class Fn>
+  Registered& DefaultInvoke(Fn fn) {
+    Default().Invoke(std::move(fn));
+    return *this;
+  }
+  // Calls made to the function while registered (RECORD calls excluded).
+  unsigned CallCount() const { return reg_->calls; }
+  const std::string& Name() const { return reg_->name; }
+
+ private:
+  E& Default() {
+    if (!reg_->default_behaviour) {
+      auto e = std::make_unique<E>(reg_);
+      e->is_default = true;
+      e->AnyNumber();
+      e->set_loc(reg_->loc);
+      reg_->default_behaviour = std::move(e);
+    }
+    return static_cast<E&>(*reg_->default_behaviour);
+  }
+  internal::Registration* reg_;
+};
+
+// Calls the original and keeps every call's arguments.
+//
+//   auto spy = mocker.Spy(&Audit::Write, "Audit::Write");
+//   RunCheckout();
+//   ASSERT_EQ(spy.CallCount(), 1u);
+//   EXPECT_EQ(spy.Arg<0>(0), "checkout");
+template <class F>
+class Spy {
+ public:
+  using E = typename internal::FnTraits<F>::T::E;
+  explicit Spy(E* e) : e_(e) {}
+  std::size_t CallCount() const { return e_->captured().size(); }
+  // Argument I (0-based, `this` not counted) of call `call` (0-based).
+  template <std::size_t I>
+  const auto& Arg(std::size_t call) const {
+    const auto& stored = std::get<I + E::kSelf>(e_->captured().at(call));
+    static_assert(!std::is_same_v<std::decay_t<decltype(stored)>, std::monostate>,
+                  "MockItNow: this argument type cannot be copied, so spies do not keep it");
+    if (!stored) throw UsageError("MockItNow: spy argument was not captured");
+    return *stored;
+  }
+  // The object a member function was called on.
+  const void* Object(std::size_t call) const {
+    static_assert(E::kSelf == 1, "MockItNow: Object() is for member functions");
+    return *std::get<0>(e_->captured().at(call));
+  }
+
+ private:
+  E* e_;
+};
+
+class Mocker {
+ public:
+  // The defaults record where the Mocker was created, for messages.
+  explicit Mocker(const char* file = __builtin_FILE(), int line = __builtin_LINE());
+  ~Mocker();
+  Mocker(const Mocker&) = delete;
+  Mocker& operator=(const Mocker&) = delete;
+
+  // Registers `fn` (a function pointer or a non-virtual member pointer) for
+  // mocking. Throws UsageError if the function has no hook at its entry.
+  //
+  //   mocker.Register(&Config::Load, "Config::Load");
+  template <class F>
+  Registered<F> Register(F fn, const char* name = nullptr,
+                         const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
+    CheckSupported<F>();
+    std::string error;
+    const void* code = internal::CodeAddress(fn, nullptr, &error);
+    return Registered<F>(RegisterCode<F>(code, name, file, line, error, false));
+  }
+
+  // Registers the implementation that `object`'s dynamic type uses for the
+  // virtual member `fn`.
+  //
+  //   FileStore store;
+  //   mocker.RegisterVirtual(store, &FileStore::Save, "FileStore::Save");
+  template <class C, class F>
+  Registered<F> RegisterVirtual(const C& object, F fn, const char* name = nullptr,
+                                const char* file = __builtin_FILE(),
+                                int line = __builtin_LINE()) {
+    CheckSupported<F>();
+    std::string error;
+    using Cls = typename internal::FnTraits<F>::Class;
+    const void* self = static_cast<const void*>(static_cast<const Cls*>(&object));
+    const void* code = internal::CodeAddress(fn, self, &error);
+    return Registered<F>(RegisterCode<F>(code, name, file, line, error, false));
+  }
+
+  // Direct expectation (Google Mock style); registers `fn` if needed.
+  //
+  //   mocker.Expect(&Config::Load, "Config::Load").With("app.cfg").Return(7);
+  template <class F>
+  typename internal::FnTraits<F>::T::E& Expect(F fn, const char* name = nullptr,
+                                               const char* file = __builtin_FILE(),
+                                               int line = __builtin_LINE()) {
+    CheckSupported<F>();
+    using E = typename internal::FnTraits<F>::T::E;
+    internal::Registration* reg = Reuse(fn, name, file, line);
+    auto e = std::make_unique<E>(reg);
+    E* raw = e.get();
+    raw->set_loc({file, line});
+    s_->AddDirect(std::move(e), false);
+    return *raw;
+  }
+
+  // A spy: calls the original and keeps the arguments of every call.
+  template <class F>
+  Spy<F> MakeSpy(F fn, const char* name = nullptr, const char* file = __builtin_FILE(),
+                 int line = __builtin_LINE()) {
+    auto& e = Expect(fn, name, file, line);
+    e.CallOriginal().AnyNumber();
+    e.EnableCapture();
+    e.is_spy = true;
+    return Spy<F>(&e);
+  }
+
+  // Calls made to a registered function (0 if it is not registered).
+  template <class F>
+  unsigned CallCount(F fn) const {
+    std::string error;
+    const void* code = internal::CodeAddress(fn, nullptr, &error);
+    internal::Registration* reg = s_->Find(code);
+    return reg ? reg->calls : 0;
+  }
+
+  // Ordered (default): REPLAY must make recorded calls in recorded order.
+  void SetOrdered(bool ordered) { s_->ordered = ordered; }
+  // By default only the creating thread is intercepted; this extends it to
+  // every thread (register everything before other threads start).
+  void InterceptAllThreads(bool all);
+  // Verifies now instead of at the end of REPLAY / destruction.
+  void Verify() { s_->Verify(); }
+
+  internal::Session& session() { return *s_; }
+  static Mocker* Current();
+
+ private:
+  template <class F>
+  static void CheckSupported() {
+    static_assert(internal::FnTraits<F>::kSupported,
+                  "MockItNow: this is not a mockable function type (variadic "
+                  "functions cannot be mocked; pass a function or member "
+                  "function pointer)");
+  }
+  template <class F>
+  internal::Registration* RegisterCode(const void* code, const char* name,
+                                       const char* file, int line,
+                                       const std::string& error, bool reuse) {
+    return s_->RegisterChecked(code, name, internal::MakeSignatureInfo<F>(), file,
+                               line, error, reuse);
+  }
+  template <class F>
+  internal::Registration* Reuse(F fn, const char* name, const char* file, int line) {
+    std::string error;
+    const void* code = internal::CodeAddress(fn, nullptr, &error);
+    return RegisterCode<F>(code, name, file, line, error, true);
+  }
+
+  std::unique_ptr<internal::Session> s_;
+};
+
+namespace internal {
+
+Mocker& CurrentMocker(const char* what, const char* file, int line);
+
+// EXPECT_RETURN: runs the call in RECORD and returns its handle.
+template <class R, class Fn>
+TypedCallHandle<R> RecordCall(const char* file, int line, const char* text, Fn&& fn) {
+  RecordScopeState* st = BeginRecordScope("EXPECT_RETURN", file, line, text);
+  if (!st) return TypedCallHandle<R>(nullptr);
+  struct End {
+    RecordScopeState* st;
+    ~End() { EndRecordScope(st); }
+  } end{st};
+  try {
+    (void)fn();
+  } catch (const RecordAbort&) {
+  }
+  return TypedCallHandle<R>(FinishRecordScope(st, "EXPECT_RETURN"));
+}
+
+// EXPECT_THROW with an exception value: records the call, which will throw.
+template <class Fn, class X>
+CallHandle RecordThrow(const char* file, int line, const char* text, Fn&& fn, X&& ex) {
+  RecordScopeState* st = BeginRecordScope("EXPECT_THROW", file, line, text);
+  if (!st) return CallHandle(nullptr);
+  struct End {
+    RecordScopeState* st;
+    ~End() { EndRecordScope(st); }
+  } end{st};
+  try {
+    fn();
+  } catch (const RecordAbort&) {
+  }
+  CallHandle h(FinishRecordScope(st, "EXPECT_THROW"));
+  if (h.valid()) h.get()->SetThrow(std::make_exception_ptr(std::forward<X>(ex)));
+  return h;
+}
+
+// EXPECT_THROW(statement, Type): Google Test's meaning.
+template <class X, class Fn>
+void ExpectThrowType(const char* file, int line, const char* statement,
+                     const char* type, Fn&& fn) {
+  try {
+    fn();
+  } catch (const X&) {
+    return;
+  } catch (...) {
+    ReportThrowMismatch(file, line, statement, type, "it throws a different type");
+    return;
+  }
+  ReportThrowMismatch(file, line, statement, type, "it throws nothing");
+}
+
+// Distinguishes EXPECT_THROW(call, value) from EXPECT_THROW(statement, Type):
+// `(X) + TypeOrValue<...>{}` is a cast of `+TypeOrValue{}` when X is a type
+// and a binary + (yielding ValueBox) when X is an expression.
+template <class T>
+struct ValueBox {
+  T value;
+};
+template <class T>
+[[noreturn]] const T& NeverCalled() {
+  std::terminate();
+}
+template <class T>
+struct TypeOrValue {
+  const T& operator+() const { return NeverCalled<T>(); }
+};
+template <class V, class T>
+ValueBox<std::decay_t<V>> operator+(V&& v, TypeOrValue<T>) {
+  return {std::forward<V>(v)};
+}
+template <class X>
+struct IsValueBox : std::false_type {};
+template <class T>
+struct IsValueBox<ValueBox<T>> : std::true_type {};
+template <class T>
+T&& ValueOf(ValueBox<T>&& b) {
+  return std::move(b.value);
+}
+template <class T>
+const T& ValueOf(const T& t) {
+  return t;
+}
+
+// MockItNow::Out(value): see Out() below.
+template <class U>
+class OutSlot : public OutSlotBase {
+ public:
+  explicit OutSlot(U v) : value_(std::move(v)) {}
+  const void* address() const override { return &value_; }
+  const std::type_info& type() const override { return typeid(U); }
+  std::any value() const override { return std::any(value_); }
+  U* get() { return &value_; }
+
+ private:
+  U value_;
+};
+
+template <class T>
+class OutArg {
+ public:
+  explicit OutArg(T v) : value_(std::move(v)) {}
+  template <class U, class = std::enable_if_t<std::is_constructible_v<U, const T&>>>
+  operator U*() const {
+    return Make<U>();
+  }
+  template <class U, class = std::enable_if_t<std::is_constructible_v<U, const T&>>>
+  operator U&() const {
+    return *Make<U>();
+  }
+
+ private:
+  template <class U>
+  U* Make() const {
+    Session& s = RequireSession("MockItNow::Out()", __FILE__, __LINE__);
+    auto slot = std::make_unique<OutSlot<U>>(U(value_));
+    U* p = slot->get();
+    s.AddOutSlot(std::move(slot));
+    return p;
+  }
+  T value_;
+};
+
+}  // namespace internal
+
+// In a RECORD call, stands for an out-parameter that REPLAY fills in.
+//
+//   RECORD { EXPECT_RETURN(screen.GetSize(MockItNow::Out(640), MockItNow::Out(480)), true); }
+template <class T>
+internal::OutArg<internal::Decay<T>> Out(T&& value) {
+  return internal::OutArg<internal::Decay<T>>(std::forward<T>(value));
+}
+
+}  // namespace MockItNow
+
+#endif  // MOCKITNOW_MOCKER_H_

@@ -1,0 +1,711 @@
+// The session core: registration, the dispatcher's lookup table, choosing the
+// expectation a call meets, verification and the failure messages.
+//
+// This file is compiled without instrumentation. It still runs under a
+// GuardScope wherever it can be reached from a hook, because inline library
+// code it uses may be the instrumented copy from a code-under-test object.
+#include <cxxabi.h>
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+
+#include "MockItNow/MockItNow.h"
+#include "MockItNow/internal/platform.h"
+
+extern "C" {
+__attribute__((visibility("hidden"))) unsigned char mockitnow_active = 0;
+}
+
+namespace MockItNow {
+
+const char* KindName(Failure::Kind kind) {
+  switch (kind) {
+    case Failure::Kind::kUnexpectedCall: return "unexpected call";
+    case Failure::Kind::kWrongArguments: return "wrong arguments";
+    case Failure::Kind::kMissingCall: return "missing call";
+    case Failure::Kind::kTooManyCalls: return "too many calls";
+    case Failure::Kind::kWrongOrder: return "wrong order";
+    case Failure::Kind::kUsage: return "usage error";
+  }
+  return "failure";
+}
+
+namespace {
+
+std::atomic<int> g_failures{0};
+std::atomic<bool> g_exit_hook{false};
+
+void FailExit() {
+  if (g_failures.load() > 0) {
+    std::fprintf(stderr, "MockItNow: %d failure(s) reported; exiting with status 1\n",
+                 g_failures.load());
+    std::fflush(nullptr);  // _Exit does not flush stdio
+    std::_Exit(1);
+  }
+}
+
+class StderrReporter : public Reporter {
+ public:
+  void ReportFailure(const Failure& f) override {
+    if (!g_exit_hook.exchange(true)) std::atexit(&FailExit);
+    ++g_failures;
+    std::fprintf(stderr, "%s:%d: MockItNow failure (%s)\n%s\n", f.file.c_str(), f.line,
+                 KindName(f.kind), f.message.c_str());
+    std::fflush(stderr);
+  }
+};
+
+StderrReporter g_stderr_reporter;
+std::atomic<Reporter*> g_reporter{nullptr};
+
+}  // namespace
+
+Reporter* SetReporter(Reporter* reporter) {
+  Reporter* old = g_reporter.exchange(reporter);
+  return old ? old : &g_stderr_reporter;
+}
+
+Reporter* GetReporter() {
+  Reporter* r = g_reporter.load();
+  return r ? r : &g_stderr_reporter;
+}
+
+namespace internal {
+
+namespace {
+thread_local ThreadState t_state;
+
+std::atomic<int> g_active_sessions{0};
+std::atomic<Session*> g_all_threads_session{nullptr};
+std::once_flag g_platform_once;
+
+void UpdateActive() {
+  mockitnow_active = g_active_sessions.load() > 0 ? 1 : 0;
+}
+
+std::size_t Hash(const void* p, std::size_t mask) {
+  auto v = reinterpret_cast<std::uintptr_t>(p);
+  v ^= v >> 17;
+  v *= static_cast<std::uintptr_t>(0x9E3779B97F4A7C15ull);
+  return (v >> 7) & mask;
+}
+
+std::string Loc(const SourceLoc& l) { return l.file + ":" + std::to_string(l.line); }
+
+}  // namespace
+
+ThreadState& TS() { return t_state; }
+
+void SetAllThreadsSession(Session* s, bool on) {
+  if (on) {
+    g_all_threads_session.store(s);
+  } else {
+    g_all_threads_session.compare_exchange_strong(s, nullptr);
+  }
+}
+
+}  // namespace internal
+}  // namespace MockItNow
+
+// The thunk's slow path lands here: decide in a few loads whether this call
+// is redirected, and to which typed trampoline.
+extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site,
+                                                                          void*) {
+  using namespace MockItNow::internal;
+  ThreadState& ts = t_state;
+  if (ts.guard) return nullptr;
+  Session* s = ts.session;
+  if (!s) {
+    s = g_all_threads_session.load(std::memory_order_acquire);
+    if (!s) return nullptr;
+  }
+  Registration* r = s->Lookup(site);
+  if (!r) return nullptr;
+  ts.current = r;
+  return r->target;
+}
+
+namespace MockItNow {
+namespace internal {
+
+// ---------------------------------------------------------------------------
+// Names
+
+std::string Demangle(const char* mangled) {
+  int status = 0;
+  char* out = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
+  if (status != 0 || !out) return mangled;
+  std::string s(out);
+  std::free(out);
+  return s;
+}
+
+namespace {
+void ReplaceAll(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos;) {
+    s.replace(pos, from.size(), to);
+    pos += to.size();
+  }
+}
+}  // namespace
+
+std::string Prettify(std::string s) {
+  ReplaceAll(s, "std::__cxx11::", "std::");
+  ReplaceAll(s, "std::basic_string<char, std::char_traits<char>, std::allocator<char> >",
+             "std::string");
+  ReplaceAll(s, "std::basic_string_view<char, std::char_traits<char> >",
+             "std::string_view");
+  ReplaceAll(s, "std::basic_ostream<char, std::char_traits<char> >", "std::ostream");
+  ReplaceAll(s, "std::basic_istream<char, std::char_traits<char> >", "std::istream");
+  return s;
+}
+
+std::string ParamsOf(const std::string& fn_type) {
+  // "R (A, B)" possibly followed by " noexcept": take the last top-level (...).
+  std::size_t end = fn_type.rfind(')');
+  if (end == std::string::npos) return "(?)";
+  int depth = 0;
+  for (std::size_t i = end + 1; i-- > 0;) {
+    if (fn_type[i] == ')') ++depth;
+    if (fn_type[i] == '(' && --depth == 0) return fn_type.substr(i, end - i + 1);
+  }
+  return "(?)";
+}
+
+std::string PrintBytes(const void* p, std::size_t n) {
+  std::string s = std::to_string(n) + "-byte object <";
+  const auto* b = static_cast<const unsigned char*>(p);
+  char buf[4];
+  for (std::size_t i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof buf, "%02X", b[i]);
+    if (i) s += (i % 2 == 0) ? "-" : " ";
+    s += buf;
+  }
+  return s + ">";
+}
+
+std::string PrintCString(const char* s) {
+  if (!s) return "NULL";
+  return "\"" + std::string(s) + "\"";
+}
+
+std::string PrintPointer(const void* p) {
+  if (!p) return "NULL";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%p", p);
+  return buf;
+}
+
+// ---------------------------------------------------------------------------
+// Expectations
+
+void ExpectationBase::SetThrow(std::exception_ptr e) {
+  if (reg_->is_noexcept) {
+    reg_->session->ReportUsage(
+        "MockItNow: " + reg_->name +
+            " is noexcept: an exception thrown by its mock would call "
+            "std::terminate, so this throw is refused",
+        loc_.file.c_str(), loc_.line);
+    return;
+  }
+  throw_ = std::move(e);
+  action_ = ActionKind::kThrow;
+}
+
+std::string ExpectationBase::Where() const {
+  std::string s = Loc(loc_);
+  if (record_index > 0) s += " (call " + std::to_string(record_index) + " of the RECORD block)";
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+// Session
+
+Session::Session(const char* file, int line) {
+  std::call_once(g_platform_once, [] { PlatformInit(); });
+  loc = {file ? file : "", line};
+  table_.assign(64, {nullptr, nullptr});
+}
+
+Session::~Session() {
+  if (!regs_.empty()) {
+    --g_active_sessions;
+    UpdateActive();
+  }
+  Session* self = this;
+  g_all_threads_session.compare_exchange_strong(self, nullptr);
+}
+
+void Session::Insert(Registration* reg) {
+  if ((table_used_ + 1) * 2 > table_.size()) {
+    std::vector<std::pair<const void*, Registration*>> old;
+    old.swap(table_);
+    table_.assign(old.size() * 2, {nullptr, nullptr});
+    table_used_ = 0;
+    for (auto& kv : old)
+      if (kv.first) Insert(kv.second);
+  }
+  std::size_t mask = table_.size() - 1;
+  for (std::size_t i = Hash(reg->site, mask);; i = (i + 1) & mask) {
+    if (!table_[i].first) {
+      table_[i] = {reg->site, reg};
+      ++table_used_;
+      return;
+    }
+  }
+}
+
+Registration* Session::Lookup(const void* site) const {
+  std::size_t mask = table_.size() - 1;
+  for (std::size_t i = Hash(site, mask);; i = (i + 1) & mask) {
+    if (table_[i].first == site) return table_[i].second;
+    if (!table_[i].first) return nullptr;
+  }
+}
+
+Registration* Session::Find(const void* fn) const {
+  if (!fn) return nullptr;
+  EntryInfo info = DecodeEntry(fn);
+  if (!info.site) return nullptr;
+  return Lookup(info.site);
+}
+
+Registration* Session::RegisterChecked(const void* fn, const char* text,
+                                       SignatureInfo sig, const char* file, int line,
+                                       const std::string& error, bool reuse) {
+  GuardScope guard;
+  std::string what = text ? text : "";
+  if (!fn) {
+    throw UsageError("MockItNow: cannot register " + (what.empty() ? "function" : what) +
+                     " at " + file + ":" + std::to_string(line) + ": " + error);
+  }
+  std::string name = what;
+  if (name.empty()) {
+    Dl_info dl;
+    if (dladdr(fn, &dl) && dl.dli_sname) {
+      name = Prettify(Demangle(dl.dli_sname));
+    } else {
+      name = PrintPointer(fn);
+    }
+    name += sig.pretty_params();
+  } else {
+    name += sig.pretty_params();
+  }
+  EntryInfo info = DecodeEntry(fn);
+  if (!info.site) {
+    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
+                     std::to_string(line) + "): " + info.error);
+  }
+  if (Registration* existing = Lookup(info.site)) {
+    if (*existing->signature != *sig.signature) {
+      throw UsageError("MockItNow: " + name + " at " + file + ":" + std::to_string(line) +
+                       " names the same code as " + existing->name +
+                       " registered at " + Loc(existing->loc) +
+                       " with a different signature (identical code folding, or a "
+                       "wrong cast?)");
+    }
+    if (!reuse) {
+      ReportUsage("MockItNow: " + name + " is registered twice: first at " +
+                      Loc(existing->loc) + "; the second REGISTER is ignored",
+                  file, line);
+    }
+    return existing;
+  }
+  auto reg = std::make_unique<Registration>();
+  reg->fn = fn;
+  reg->entry = info.entry;
+  reg->site = info.site;
+  reg->target = sig.target;
+  reg->name = name;
+  reg->signature = sig.signature;
+  reg->is_noexcept = sig.is_noexcept;
+  reg->is_member = sig.is_member;
+  reg->arity = sig.arity;
+  reg->session = this;
+  reg->loc = {file, line};
+  Registration* raw = reg.get();
+  Insert(raw);
+  if (regs_.empty()) {
+    ++g_active_sessions;
+    UpdateActive();
+  }
+  regs_.push_back(std::move(reg));
+  return raw;
+}
+
+void Session::AddRecorded(std::unique_ptr<ExpectationBase> e) {
+  e->recorded = true;
+  e->in_order = true;
+  RecordScopeState* st = TS().record_scope;
+  if (st) {
+    e->set_loc(st->loc);
+    st->last = e.get();
+  } else {
+    e->set_loc(phase_loc);
+    e->record_index = ++record_counter;
+  }
+  last_recorded_ = e.get();
+  sequence_.push_back(e.get());
+  owned_.push_back(std::move(e));
+}
+
+void Session::AddDirect(std::unique_ptr<ExpectationBase> e, bool in_order) {
+  e->in_order = in_order;
+  if (in_order)
+    sequence_.push_back(e.get());
+  else
+    free_.push_back(e.get());
+  owned_.push_back(std::move(e));
+}
+
+ExpectationBase* Session::Default(Registration* reg) {
+  return reg->default_behaviour ? reg->default_behaviour.get() : nullptr;
+}
+
+ExpectationBase* Session::Select(Registration* reg, const void* args,
+                                 std::string (*print_args)(const void*)) {
+  auto take = [](ExpectationBase* e) {
+    ++e->count;
+    return e;
+  };
+  if (phase == Phase::kReplay || phase == Phase::kDone || phase == Phase::kSetup) {
+    if (ordered) {
+      // The next call must be the first unsaturated expectation, or a later
+      // one if everything before it is already satisfied.
+      for (std::size_t i = cursor_; i < sequence_.size(); ++i) {
+        ExpectationBase* e = sequence_[i];
+        bool match = e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr);
+        if (match) {
+          cursor_ = i;
+          return take(e);
+        }
+        if (!e->Satisfied()) break;
+      }
+    } else {
+      for (ExpectationBase* e : sequence_)
+        if (e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr)) return take(e);
+    }
+    for (ExpectationBase* e : free_)
+      if (e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr)) return take(e);
+  }
+
+  // No expectation takes the call. A default behaviour makes it allowed.
+  if (ExpectationBase* d = Default(reg)) return take(d);
+
+  // Explain why, most specific first.
+  const std::string actual = print_args(args);
+  ExpectationBase* later_match = nullptr;
+  ExpectationBase* closest = nullptr;
+  std::string why;
+  bool any_for_fn = false;
+  for (auto* list : {&sequence_, &free_}) {
+    for (ExpectationBase* e : *list) {
+      if (e->reg() != reg) continue;
+      any_for_fn = true;
+      if (e->Saturated()) continue;
+      if (!later_match && e->Matches(args, nullptr)) later_match = e;
+      if (!closest) {
+        closest = e;
+        e->Matches(args, &why);
+      }
+    }
+  }
+  std::ostringstream m;
+  SourceLoc where = phase_loc.file.empty() ? loc : phase_loc;
+  Failure::Kind kind;
+  if (later_match) {
+    // Only possible in ordered mode: something earlier is still pending.
+    ExpectationBase* pending = nullptr;
+    for (std::size_t i = cursor_; i < sequence_.size(); ++i)
+      if (!sequence_[i]->Satisfied()) {
+        pending = sequence_[i];
+        break;
+      }
+    kind = Failure::Kind::kWrongOrder;
+    m << "Call out of order: " << reg->name << "\n"
+      << "    Arguments: " << actual << "\n"
+      << "  It was recorded at " << later_match->Where() << ", but this call was expected first:\n"
+      << "    " << (pending ? pending->reg()->name + " with " + pending->DescribeExpected() +
+                                  " recorded at " + pending->Where()
+                            : std::string("(none)"));
+    where = later_match->loc();
+    later_match->count++;  // count it so it is not reported missing as well
+    if (later_match->Saturated()) {
+      // Skip nothing: the pending call is still reported as missing.
+    }
+    reg->session->failures++;
+    GetReporter()->ReportFailure({kind, m.str(), where.file, where.line});
+    ++failures;
+    return later_match;
+  }
+  if (closest) {
+    kind = Failure::Kind::kWrongArguments;
+    m << "Unexpected arguments in call to " << reg->name << "\n"
+      << "    Actual: " << actual << "\n"
+      << "  Expected: " << closest->DescribeExpected() << "  (recorded at "
+      << closest->Where() << ")\n"
+      << "  Mismatch: " << why;
+    where = closest->loc();
+  } else if (any_for_fn) {
+    kind = Failure::Kind::kTooManyCalls;
+    unsigned expected = 0;
+    ExpectationBase* last = nullptr;
+    for (auto* list : {&sequence_, &free_})
+      for (ExpectationBase* e : *list)
+        if (e->reg() == reg) {
+          expected += e->max;
+          last = e;
+        }
+    m << "Too many calls to " << reg->name << "\n"
+      << "  Arguments: " << actual << "\n"
+      << "  Expected " << expected << " call(s); this is call " << (expected + 1)
+      << " (last expectation recorded at " << last->Where() << ")";
+    where = last->loc();
+  } else {
+    kind = Failure::Kind::kUnexpectedCall;
+    m << "Unexpected call to " << reg->name << "\n"
+      << "  Arguments: " << actual << "\n"
+      << "  Nothing was recorded or expected for this function (registered at "
+      << Loc(reg->loc) << ")";
+    where = reg->loc;
+  }
+  ++failures;
+  GetReporter()->ReportFailure({kind, m.str(), where.file, where.line});
+  return nullptr;
+}
+
+void Session::Verify() {
+  GuardScope guard;
+  if (verified) return;
+  verified = true;
+  for (auto& owned : owned_) {
+    ExpectationBase* e = owned.get();
+    if (e->Satisfied()) continue;
+    std::ostringstream m;
+    m << "Missing call to " << e->reg()->name << "\n"
+      << "  Expected: " << e->DescribeExpected() << "  (recorded at " << e->Where() << ")\n"
+      << "  Called " << e->count << " time(s), expected "
+      << (e->min == e->max ? "" : "at least ") << e->min;
+    ++failures;
+    GetReporter()->ReportFailure(
+        {Failure::Kind::kMissingCall, m.str(), e->loc().file, e->loc().line});
+  }
+}
+
+void Session::Report(Failure::Kind kind, const std::string& message,
+                     const SourceLoc& where) {
+  ++failures;
+  GetReporter()->ReportFailure({kind, message, where.file, where.line});
+}
+
+void Session::ReportUsage(const std::string& message, const char* file, int line) {
+  Report(Failure::Kind::kUsage, message, {file ? file : "", line});
+}
+
+void Session::EnterPhase(Phase p, const char* file, int line) {
+  if (p == Phase::kRecord) {
+    if (phase == Phase::kReplay || phase == Phase::kDone) {
+      ReportUsage("MockItNow: RECORD after REPLAY; record every call before the "
+                  "REPLAY block (one Mocker per record/replay cycle)",
+                  file, line);
+    }
+    record_seen = true;
+    record_counter = 0;
+  } else if (p == Phase::kReplay) {
+    if (!record_seen) {
+      ReportUsage("MockItNow: REPLAY without a RECORD block before it; record the "
+                  "expected calls first (an empty RECORD {} expects none)",
+                  file, line);
+    }
+    if (phase == Phase::kDone || replay_seen) {
+      ReportUsage("MockItNow: a second REPLAY block; each Mocker replays once", file,
+                  line);
+    }
+    replay_seen = true;
+    cursor_ = 0;
+  }
+  phase = p;
+  phase_loc = {file, line};
+}
+
+void Session::LeavePhase(Phase p, bool unwinding) {
+  if (p == Phase::kRecord) {
+    phase = Phase::kSetup;
+  } else if (p == Phase::kReplay) {
+    phase = Phase::kDone;
+    if (!unwinding) Verify();
+  }
+}
+
+const OutSlotBase* Session::FindOutSlot(const void* address) const {
+  for (auto& s : out_slots_)
+    if (s->address() == address) return s.get();
+  return nullptr;
+}
+
+OutSlotBase* Session::AddOutSlot(std::unique_ptr<OutSlotBase> slot) {
+  out_slots_.push_back(std::move(slot));
+  return out_slots_.back().get();
+}
+
+Session& RequireSession(const char* what, const char* file, int line) {
+  Session* s = TS().session;
+  if (!s) {
+    throw UsageError(std::string("MockItNow: ") + what + " at " + file + ":" +
+                     std::to_string(line) +
+                     " needs a MockItNow::Mocker alive on this thread; declare "
+                     "`MockItNow::Mocker mocker;` at the start of the test");
+  }
+  return *s;
+}
+
+Mocker& CurrentMocker(const char* what, const char* file, int line) {
+  RequireSession(what, file, line);
+  return *static_cast<Mocker*>(TS().mocker);
+}
+
+CallHandle LastCall(const char* file, int line) {
+  Session& s = RequireSession("LAST_CALL()", file, line);
+  (void)s;
+  ExpectationBase* last = s.LastRecorded();
+  if (!last) {
+    s.ReportUsage("MockItNow: LAST_CALL() but no call has been recorded yet", file, line);
+  }
+  return CallHandle(last);
+}
+
+RecordScopeState* BeginRecordScope(const char* macro, const char* file, int line,
+                                   const char* text) {
+  Session& s = RequireSession(macro, file, line);
+  if (s.phase != Phase::kRecord) {
+    s.ReportUsage(std::string("MockItNow: ") + macro + "(" + text +
+                      ") outside a RECORD block: it records an expected call, so "
+                      "put it inside RECORD { ... }",
+                  file, line);
+    return nullptr;
+  }
+  auto* st = new RecordScopeState;
+  st->loc = {file, line};
+  st->text = text;
+  st->abort_allowed = true;
+  st->previous = TS().record_scope;
+  TS().record_scope = st;
+  return st;
+}
+
+void EndRecordScope(RecordScopeState* st) {
+  TS().record_scope = st->previous;
+  delete st;
+}
+
+ExpectationBase* FinishRecordScope(RecordScopeState* st, const char* macro) {
+  if (st->last) return st->last;
+  Session& s = *TS().session;
+  s.ReportUsage(std::string("MockItNow: ") + macro + "(" + st->text +
+                    "): the call did not reach a registered function; REGISTER it, "
+                    "build its translation unit with mockitnow_instrument(), and keep "
+                    "it out of line (see MOCKITNOW_MOCKABLE)",
+                st->loc.file.c_str(), st->loc.line);
+  return nullptr;
+}
+
+void ReportThrowMismatch(const char* file, int line, const char* statement,
+                         const char* type, const char* actual) {
+  std::string m = std::string("Expected: ") + statement +
+                  " throws an exception of type " + type + ".\n  Actual: " + actual +
+                  ".";
+  if (Session* s = TS().session) ++s->failures;
+  GetReporter()->ReportFailure({Failure::Kind::kUsage, m, file, line});
+}
+
+const void* ResolveVirtual(const std::type_info& cls, std::size_t offset,
+                           const void* object, std::string* error) {
+  const void* const* vtable = nullptr;
+  if (object) {
+    std::memcpy(&vtable, object, sizeof vtable);
+  } else {
+    std::string sym = std::string("_ZTV") + cls.name();
+    const void* v = dlsym(RTLD_DEFAULT, sym.c_str());
+    if (!v) {
+      *error = "it is a virtual member and the vtable of " + Prettify(Demangle(cls.name())) +
+               " is not visible to dlsym; register the implementation through an "
+               "object with REGISTER_VIRTUAL(object, Class::Method), or export the "
+               "executable's symbols (ENABLE_EXPORTS)";
+      return nullptr;
+    }
+    // The vtable's address point follows offset-to-top and the typeinfo.
+    vtable = reinterpret_cast<const void* const*>(static_cast<const char*>(v) +
+                                                   2 * sizeof(void*));
+  }
+  const void* fn;
+  std::memcpy(&fn, reinterpret_cast<const char*>(vtable) + offset, sizeof fn);
+  return fn;
+}
+
+// ---------------------------------------------------------------------------
+// Phases and the Mocker
+
+PhaseScope::PhaseScope(Phase phase, const char* file, int line)
+    : session_(&RequireSession(phase == Phase::kRecord ? "RECORD" : "REPLAY", file, line)),
+      phase_(phase),
+      uncaught_(std::uncaught_exceptions()) {
+  GuardScope guard;
+  session_->EnterPhase(phase, file, line);
+}
+
+PhaseScope::~PhaseScope() {
+  GuardScope guard;
+  session_->LeavePhase(phase_, std::uncaught_exceptions() > uncaught_);
+}
+
+}  // namespace internal
+
+Mocker::Mocker(const char* file, int line) {
+  internal::GuardScope guard;
+  internal::ThreadState& ts = internal::TS();
+  if (ts.session) {
+    throw UsageError(std::string("MockItNow: a Mocker is created at ") + file + ":" +
+                     std::to_string(line) + " while the one created at " +
+                     ts.session->loc.file + ":" + std::to_string(ts.session->loc.line) +
+                     " is still alive on this thread; one Mocker per test, destroyed "
+                     "at the end of its scope");
+  }
+  s_ = std::make_unique<internal::Session>(file, line);
+  ts.session = s_.get();
+  ts.mocker = this;
+}
+
+Mocker::~Mocker() {
+  internal::GuardScope guard;
+  internal::ThreadState& ts = internal::TS();
+  internal::Session& s = *s_;
+  const bool unwinding = std::uncaught_exceptions() > 0;
+  if (!unwinding) {
+    if (s.record_seen && !s.replay_seen) {
+      s.ReportUsage("MockItNow: a RECORD block without a REPLAY block; the recorded "
+                    "calls were never checked",
+                    s.loc.file.c_str(), s.loc.line);
+    }
+    s.Verify();
+  }
+  if (ts.session == &s) {
+    ts.session = nullptr;
+    ts.mocker = nullptr;
+  }
+  s_.reset();
+}
+
+void Mocker::InterceptAllThreads(bool all) {
+  s_->intercept_all_threads = all;
+  internal::SetAllThreadsSession(s_.get(), all);
+}
+
+Mocker* Mocker::Current() { return static_cast<Mocker*>(internal::TS().mocker); }
+
+}  // namespace MockItNow

@@ -1,0 +1,285 @@
+// Untyped core of a mocking session: registrations, expectations, phases and
+// the per-thread state the thunk's dispatcher reads.
+//
+// Everything here is independent of any mocked signature so that it is
+// compiled once, into the library (MockItNow/Session.cpp); the typed pieces
+// (typed.h) derive from ExpectationBase and only add what needs the types.
+// Users must not use this header directly.
+#ifndef MOCKITNOW_INTERNAL_CORE_H_
+#define MOCKITNOW_INTERNAL_CORE_H_
+
+#include <any>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include "MockItNow/Reporter.h"
+
+namespace MockItNow {
+namespace internal {
+
+class Session;
+class ExpectationBase;
+
+enum class Phase { kSetup, kRecord, kReplay, kDone };
+
+// typeid(TypeTag<T>) keeps the references and cv-qualifiers typeid(T) drops.
+template <class T>
+struct TypeTag {};
+
+struct SourceLoc {
+  std::string file;
+  int line = 0;
+};
+
+// A predicate on one argument, with its parameter type kept for checking.
+struct ErasedPredicate {
+  const std::type_info* type = nullptr;
+  std::function<bool(const void*)> fn;
+  std::string description;
+};
+
+// One registered function.
+struct Registration {
+  const void* fn = nullptr;            // what the user passed
+  const unsigned char* entry = nullptr;
+  const unsigned char* site = nullptr; // after the hook call: key and body
+  void* target = nullptr;              // the typed trampoline
+  std::string name;                    // "Inventory::Reserve(int, std::string const&)"
+  const std::type_info* signature = nullptr;
+  bool is_noexcept = false;
+  bool is_member = false;
+  std::size_t arity = 0;               // user-visible arguments (no `this`)
+  Session* session = nullptr;
+  SourceLoc loc;
+  unsigned calls = 0;                  // calls seen while registered
+  std::unique_ptr<ExpectationBase> default_behaviour;
+};
+
+// What an expectation does when it is chosen.
+enum class ActionKind { kNone, kReturn, kThrow, kCallOriginal, kInvoke };
+
+// One expected call (recorded, direct, spy or a registration default).
+class ExpectationBase {
+ public:
+  explicit ExpectationBase(Registration* reg) : reg_(reg) {}
+  virtual ~ExpectationBase() = default;
+
+  // `args` points at the typed std::tuple of references built by the
+  // trampoline; `why` receives the first mismatch in words.
+  virtual bool Matches(const void* args, std::string* why) const = 0;
+  // "(3, "apples")" as expected, with "_" for ignored arguments.
+  virtual std::string DescribeExpected() const = 0;
+
+  virtual void IgnoreArg(std::size_t index) = 0;
+  virtual void IgnoreArgs() = 0;
+  virtual void MatchArgErased(std::size_t index, ErasedPredicate pred) = 0;
+  virtual void SetOutErased(std::size_t index, const std::any& value) = 0;
+  virtual void SetReturnErased(const std::any& value) = 0;
+  virtual const std::type_info& ReturnType() const = 0;
+  virtual void* ReturnHolder() = 0;
+
+  void SetThrow(std::exception_ptr e);
+  void SetCallOriginal() { action_ = ActionKind::kCallOriginal; }
+
+  Registration* reg() const { return reg_; }
+  const SourceLoc& loc() const { return loc_; }
+  void set_loc(SourceLoc loc) { loc_ = std::move(loc); }
+  std::string Where() const;  // "file:line" plus "call N of the RECORD block"
+
+  unsigned min = 1, max = 1, count = 0;
+  bool recorded = false;   // from a RECORD block (ordered by default)
+  bool in_order = false;   // takes part in the ordered sequence
+  int record_index = 0;    // 1-based position within its RECORD block
+  bool is_default = false; // a registration's default behaviour
+  bool is_spy = false;
+
+  bool Saturated() const { return count >= max; }
+  bool Satisfied() const { return count >= min; }
+
+ protected:
+  Registration* reg_;
+  SourceLoc loc_;
+  ActionKind action_ = ActionKind::kNone;
+  std::exception_ptr throw_;
+};
+
+// Pending EXPECT_RETURN / EXPECT_THROW on this thread: the next recorded call
+// belongs to it.
+struct RecordScopeState {
+  SourceLoc loc;
+  std::string text;
+  ExpectationBase* last = nullptr;
+  bool abort_allowed = false;  // the macro catches RecordAbort
+  RecordScopeState* previous = nullptr;
+};
+
+// Thrown by a trampoline during RECORD when it cannot produce a return value
+// (reference or non-default-constructible type). Caught by EXPECT_RETURN;
+// escaping a bare RECORD call, its message tells the user what to write.
+class RecordAbort : public UsageError {
+ public:
+  using UsageError::UsageError;
+};
+
+// Per-thread state, read by the dispatcher on every slow-path hook.
+struct ThreadState {
+  bool guard = false;               // inside MockItNow: intercept nothing
+  Session* session = nullptr;       // this thread's Mocker, if any
+  Registration* current = nullptr;  // set by dispatch, read by the trampoline
+  RecordScopeState* record_scope = nullptr;
+  void* mocker = nullptr;           // the Mocker owning `session`
+};
+ThreadState& TS();
+
+// Keeps MockItNow's own code (and whatever instrumented inline code it
+// reaches) from being intercepted.
+class GuardScope {
+ public:
+  GuardScope() : ts_(TS()), old_(ts_.guard) { ts_.guard = true; }
+  ~GuardScope() { ts_.guard = old_; }
+  GuardScope(const GuardScope&) = delete;
+  GuardScope& operator=(const GuardScope&) = delete;
+
+ private:
+  ThreadState& ts_;
+  bool old_;
+};
+
+// Lets intercepted calls happen again (call-through to the original body).
+class UnguardScope {
+ public:
+  UnguardScope() : ts_(TS()), old_(ts_.guard) { ts_.guard = false; }
+  ~UnguardScope() { ts_.guard = old_; }
+  UnguardScope(const UnguardScope&) = delete;
+  UnguardScope& operator=(const UnguardScope&) = delete;
+
+ private:
+  ThreadState& ts_;
+  bool old_;
+};
+
+// Storage for MockItNow::Out(value): an object whose address is passed in a
+// RECORD call, recognised by the trampoline as an out-parameter.
+class OutSlotBase {
+ public:
+  virtual ~OutSlotBase() = default;
+  virtual const void* address() const = 0;
+  virtual const std::type_info& type() const = 0;
+  virtual std::any value() const = 0;
+};
+
+// What registration needs to know about a signature.
+struct SignatureInfo {
+  const std::type_info* signature;
+  void* target;
+  bool is_noexcept;
+  bool is_member;
+  std::size_t arity;
+  std::string (*pretty_params)();  // "(int, std::string const&) const"
+};
+
+class Session {
+ public:
+  Session(const char* file, int line);
+  ~Session();
+
+  // Registers code at `fn` (null: `error` says why). `reuse`: an existing
+  // registration is fine (Expect/Spy); otherwise registering twice is misuse.
+  Registration* RegisterChecked(const void* fn, const char* text, SignatureInfo info,
+                                const char* file, int line, const std::string& error,
+                                bool reuse);
+  Registration* Find(const void* fn) const;
+  Registration* Lookup(const void* site) const;  // O(1), the dispatcher's
+
+  void AddRecorded(std::unique_ptr<ExpectationBase> e);
+  void AddDirect(std::unique_ptr<ExpectationBase> e, bool in_order);
+  ExpectationBase* Select(Registration* reg, const void* args,
+                          std::string (*print_args)(const void*));
+  void Verify();
+  void Report(Failure::Kind kind, const std::string& message,
+              const SourceLoc& where);
+  void ReportUsage(const std::string& message, const char* file, int line);
+
+  void EnterPhase(Phase phase, const char* file, int line);
+  void LeavePhase(Phase phase, bool unwinding);
+
+  ExpectationBase* LastRecorded() const { return last_recorded_; }
+  const OutSlotBase* FindOutSlot(const void* address) const;
+  OutSlotBase* AddOutSlot(std::unique_ptr<OutSlotBase> slot);
+
+  Phase phase = Phase::kSetup;
+  bool ordered = true;
+  bool intercept_all_threads = false;
+  SourceLoc loc;
+  SourceLoc phase_loc;
+  int record_counter = 0;
+  bool record_seen = false;
+  bool replay_seen = false;
+  bool verified = false;
+  unsigned failures = 0;
+  std::recursive_mutex mutex;  // taken by trampolines when intercept_all_threads
+
+ private:
+  void Insert(Registration* reg);
+  ExpectationBase* Default(Registration* reg);
+
+  std::vector<std::unique_ptr<Registration>> regs_;
+  std::vector<std::unique_ptr<ExpectationBase>> owned_;
+  std::vector<ExpectationBase*> sequence_;  // recorded + in-order direct
+  std::vector<ExpectationBase*> free_;      // unordered direct expectations
+  std::size_t cursor_ = 0;
+  ExpectationBase* last_recorded_ = nullptr;
+  std::vector<std::unique_ptr<OutSlotBase>> out_slots_;
+  // Open-addressing hash table, site -> registration.
+  std::vector<std::pair<const void*, Registration*>> table_;
+  std::size_t table_used_ = 0;
+};
+
+void SetAllThreadsSession(Session* s, bool on);
+
+// The session of the calling thread; throws UsageError naming `what` if none.
+Session& RequireSession(const char* what, const char* file, int line);
+
+// Makes "int (int, std::__cxx11::basic_string<char, ...> const&)" readable.
+std::string Demangle(const char* mangled);
+std::string Prettify(std::string name);
+// The parameter list "(...)" of a demangled function type.
+std::string ParamsOf(const std::string& demangled_function_type);
+
+// EXPECT_RETURN / EXPECT_THROW plumbing (null: misuse already reported).
+RecordScopeState* BeginRecordScope(const char* macro, const char* file, int line,
+                                   const char* text);
+void EndRecordScope(RecordScopeState* st);
+ExpectationBase* FinishRecordScope(RecordScopeState* st, const char* macro);
+void ReportThrowMismatch(const char* file, int line, const char* statement,
+                         const char* type, const char* actual);
+
+// Phase block helper behind RECORD / REPLAY.
+class PhaseScope {
+ public:
+  PhaseScope(Phase phase, const char* file, int line);
+  ~PhaseScope();
+  bool Once() {
+    if (done_) return false;
+    done_ = true;
+    return true;
+  }
+  PhaseScope(const PhaseScope&) = delete;
+  PhaseScope& operator=(const PhaseScope&) = delete;
+
+ private:
+  Session* session_;
+  Phase phase_;
+  bool done_ = false;
+  int uncaught_;
+};
+
+}  // namespace internal
+}  // namespace MockItNow
+
+#endif  // MOCKITNOW_INTERNAL_CORE_H_

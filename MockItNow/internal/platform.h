@@ -1,0 +1,59 @@
+// The contract every architecture port implements.
+//
+// A port lives in platform/<cpu>-<abi>/ and is picked by CMake, never by
+// #ifdef in shared code. It provides:
+//   1. the hook thunk (assembly): `__fentry__`, reached by `call` as the very
+//      first instruction of every instrumented function. Fast path: test the
+//      byte `mockitnow_active`, return. Slow path: save every argument
+//      register (and vector state sized by `mockitnow_vector_mode`), call
+//      `mockitnow_dispatch(site, saved)`, restore every register exactly, then
+//      either return into the body (dispatch returned null) or drop the return
+//      address into the body and jump to the returned typed target, so the
+//      target sees the caller's arguments exactly as the caller placed them.
+//   2. `PlatformInit()`: choose the vector save width once (CPUID/XGETBV).
+//   3. `DecodeEntry()`: from a function's address find the hook call at its
+//      entry and the address right after it (the "site" the thunk sees as its
+//      return address and the place call-through jumps to).
+// Everything else (matching, actions, reporting) is shared C++.
+#ifndef MOCKITNOW_INTERNAL_PLATFORM_H_
+#define MOCKITNOW_INTERNAL_PLATFORM_H_
+
+#include <cstdint>
+#include <string>
+
+extern "C" {
+// Non-zero while any Mocker has a registration: the thunk's whole fast path.
+extern unsigned char mockitnow_active;
+// 0 = SSE (xmm), 1 = AVX (ymm), 2 = AVX-512 (zmm); i386 ports ignore it.
+extern unsigned char mockitnow_vector_mode;
+// Called by the thunk's slow path. `site` is the thunk's return address (the
+// instruction after the hook call); `saved` points at the saved registers.
+// Returns the address to jump to instead of the body, or null to continue.
+void* mockitnow_dispatch(void* site, void* saved);
+// The thunk itself; declared so registration can check where a hook call goes.
+void __fentry__();
+}
+
+namespace MockItNow {
+namespace internal {
+
+// What DecodeEntry found at a function's address.
+struct EntryInfo {
+  const unsigned char* entry = nullptr;  // the function (after PLT following)
+  const unsigned char* site = nullptr;   // first instruction after the hook call
+  std::string error;                     // non-empty: cannot be mocked, and why
+};
+
+// Implemented by platform/<cpu>: decode the prologue at `fn`.
+EntryInfo DecodeEntry(const void* fn);
+
+// Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
+void PlatformInit();
+
+// Human-readable name of the ABI this binary was built for ("x86_64-sysv").
+const char* PlatformName();
+
+}  // namespace internal
+}  // namespace MockItNow
+
+#endif  // MOCKITNOW_INTERNAL_PLATFORM_H_

@@ -1,0 +1,867 @@
+// The typed half of MockItNow: one trampoline per mocked signature.
+//
+// The thunk jumps to Trampoline<...>::Call with the caller's registers and
+// stack untouched, and Call has exactly the mocked function's signature, so
+// the compiler does all ABI work (sret, x87 returns, callee-pop, invisible
+// references, exceptions). Inside, everything is ordinary typed C++: argument
+// capture, matching, out-parameters, return values, throws, call-through.
+// Users must not use this header directly.
+#ifndef MOCKITNOW_INTERNAL_TYPED_H_
+#define MOCKITNOW_INTERNAL_TYPED_H_
+
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <typeinfo>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "MockItNow/internal/core.h"
+#include "MockItNow/internal/printer.h"
+
+namespace MockItNow {
+
+// Matches any value of an argument (direct API: .With(MockItNow::Any, 3)).
+struct AnyArg {};
+inline constexpr AnyArg Any{};
+
+// Matches an argument with a predicate (direct API).
+//
+//   MOCKITNOW_EXPECT_CALL(Parse).With(MockItNow::Matches(
+//       [](const std::string& s) { return !s.empty(); }, "non-empty"));
+template <class F>
+struct PredicateArg {
+  F fn;
+  std::string description;
+};
+template <class F>
+PredicateArg<F> Matches(F fn, std::string description = "<predicate>") {
+  return {std::move(fn), std::move(description)};
+}
+
+namespace internal {
+
+template <class T>
+using Decay = std::remove_cv_t<std::remove_reference_t<T>>;
+
+template <class D>
+constexpr bool kStorable = std::is_object_v<D> && !std::is_abstract_v<D> &&
+                           !std::is_array_v<D> &&
+                           (std::is_copy_constructible_v<D> ||
+                            std::is_move_constructible_v<D>);
+
+template <class D>
+using Storage = std::conditional_t<kStorable<D>, std::optional<D>, std::monostate>;
+
+template <class T, class = void>
+struct HasEqual : std::false_type {};
+template <class T>
+struct HasEqual<T, std::void_t<decltype(static_cast<bool>(
+                       std::declval<const T&>() == std::declval<const T&>()))>>
+    : std::true_type {};
+
+template <class D>
+bool ValuesEqual(const D& a, const D& b, bool* comparable) {
+  if constexpr (std::is_pointer_v<D> &&
+                std::is_same_v<std::remove_cv_t<std::remove_pointer_t<D>>, char>) {
+    if (!a || !b) return a == b;
+    return std::strcmp(a, b) == 0;
+  } else if constexpr (std::is_floating_point_v<D>) {
+    if (a == b) return true;
+    return std::isnan(a) && std::isnan(b) && std::memcmp(&a, &b, sizeof(D)) == 0;
+  } else if constexpr (HasEqual<D>::value) {
+    return static_cast<bool>(a == b);
+  } else {
+    (void)a;
+    (void)b;
+    *comparable = false;
+    return false;
+  }
+}
+
+// Deduces the parameter type of a non-generic callable (for erased predicates).
+template <class F>
+struct CallableArg : CallableArg<decltype(&F::operator())> {};
+template <class R, class A>
+struct CallableArg<R (*)(A)> {
+  using type = Decay<A>;
+};
+template <class C, class R, class A>
+struct CallableArg<R (C::*)(A) const> {
+  using type = Decay<A>;
+};
+template <class C, class R, class A>
+struct CallableArg<R (C::*)(A)> {
+  using type = Decay<A>;
+};
+
+template <class F>
+ErasedPredicate ErasePredicate(F fn, std::string description) {
+  using A = typename CallableArg<std::decay_t<F>>::type;
+  ErasedPredicate p;
+  p.type = &typeid(A);
+  p.fn = [fn](const void* v) { return static_cast<bool>(fn(*static_cast<const A*>(v))); };
+  p.description = std::move(description);
+  return p;
+}
+
+// How one argument is matched.
+template <class T>
+class ArgMatcher {
+ public:
+  using D = Decay<T>;
+  enum class Kind { kAny, kValue, kPred };
+
+  void SetAny() { kind_ = Kind::kAny; }
+  // Takes the value from a recorded or direct call; types that can be neither
+  // copied nor moved stay "any".
+  template <class V>
+  void SetValue(V&& v) {
+    if constexpr (kStorable<D>) {
+      if constexpr (std::is_constructible_v<D, V&&>) {
+        value_.reset();
+        value_.emplace(std::forward<V>(v));
+        kind_ = Kind::kValue;
+      } else if constexpr (std::is_copy_constructible_v<D>) {
+        value_.reset();
+        value_.emplace(static_cast<const D&>(v));
+        kind_ = Kind::kValue;
+      }
+    }
+  }
+  void SetPredicate(std::function<bool(const D&)> fn, std::string desc) {
+    pred_ = std::move(fn);
+    desc_ = std::move(desc);
+    kind_ = Kind::kPred;
+  }
+  bool Matches(const D& actual, std::size_t index, std::string* why) const {
+    switch (kind_) {
+      case Kind::kAny:
+        return true;
+      case Kind::kPred:
+        if (pred_(actual)) return true;
+        if (why)
+          *why = "argument " + std::to_string(index) + " is " + PrintValue(actual) +
+                 ", which does not satisfy " + desc_;
+        return false;
+      case Kind::kValue:
+        if constexpr (kStorable<D>) {
+          bool comparable = true;
+          if (ValuesEqual<D>(*value_, actual, &comparable)) return true;
+          if (why) {
+            if (!comparable)
+              *why = "argument " + std::to_string(index) + " has type " +
+                     Prettify(Demangle(typeid(D).name())) +
+                     ", which has no operator==: use IgnoreArg(" +
+                     std::to_string(index) + ") or MatchArg(" +
+                     std::to_string(index) + ", predicate)";
+            else
+              *why = "argument " + std::to_string(index) + " is " +
+                     PrintValue(actual) + ", expected " + PrintValue(*value_);
+          }
+          return false;
+        }
+        return true;
+    }
+    return false;
+  }
+  std::string Describe() const {
+    switch (kind_) {
+      case Kind::kAny:
+        return "_";
+      case Kind::kPred:
+        return desc_;
+      case Kind::kValue:
+        if constexpr (kStorable<D>) return PrintValue(*value_);
+        return "_";
+    }
+    return "_";
+  }
+
+ private:
+  Kind kind_ = Kind::kAny;
+  Storage<D> value_;
+  std::function<bool(const D&)> pred_;
+  std::string desc_;
+};
+
+template <class R>
+struct ReturnHolder {
+  using Stored = std::remove_cv_t<R>;
+  template <class V>
+  void Set(V&& v) {
+    value.reset();
+    value.emplace(std::forward<V>(v));
+    taken = false;
+  }
+  bool Has() const { return value.has_value(); }
+  std::optional<Stored> value;
+  bool taken = false;
+};
+
+template <class T>
+struct ReturnHolder<T&> {
+  template <class V>
+  void Set(V&& v) {
+    using U = std::remove_reference_t<V>;
+    if constexpr (std::is_lvalue_reference_v<V> &&
+                  std::is_convertible_v<U*, T*>) {
+      ptr = &v;  // an lvalue: return a reference to the caller's object
+    } else if constexpr (std::is_constructible_v<std::remove_cv_t<T>, V&&>) {
+      owned = std::make_shared<std::remove_cv_t<T>>(std::forward<V>(v));
+      ptr = owned.get();  // a temporary: keep a copy for the Mocker's life
+    } else {
+      static_assert(std::is_lvalue_reference_v<V>,
+                    "MockItNow: the value cannot be bound to the returned reference");
+    }
+  }
+  bool Has() const { return ptr != nullptr; }
+  T* ptr = nullptr;
+  std::shared_ptr<std::remove_cv_t<T>> owned;
+};
+
+template <>
+struct ReturnHolder<void> {
+  bool Has() const { return false; }
+};
+
+template <std::size_t N, class F, std::size_t... Is>
+void ForIndexImpl(std::size_t i, F& f, std::index_sequence<Is...>) {
+  ((i == Is ? (f(std::integral_constant<std::size_t, Is>{}), 0) : 0), ...);
+}
+template <std::size_t N, class F>
+void ForIndex(std::size_t i, F&& f) {
+  ForIndexImpl<N>(i, f, std::make_index_sequence<N>{});
+}
+
+template <class T>
+constexpr bool kOutPointer =
+    std::is_pointer_v<Decay<T>> &&
+    !std::is_const_v<std::remove_pointer_t<Decay<T>>> &&
+    !std::is_void_v<std::remove_pointer_t<Decay<T>>> &&
+    !std::is_function_v<std::remove_pointer_t<Decay<T>>>;
+template <class T>
+constexpr bool kOutReference =
+    std::is_lvalue_reference_v<T> && !std::is_const_v<std::remove_reference_t<T>>;
+
+template <class T>
+using OutPointee = std::conditional_t<kOutPointer<T>,
+                                      std::remove_pointer_t<Decay<T>>,
+                                      std::remove_reference_t<T>>;
+
+// Tries to read an arithmetic value of any common type out of `a` as T.
+template <class T>
+bool AnyToArithmetic(const std::any& a, T* out) {
+  if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+#define MOCKITNOW_TRY_(U)                           \
+  if (auto* p = std::any_cast<U>(&a)) {             \
+    *out = static_cast<T>(*p);                      \
+    return true;                                    \
+  }
+    MOCKITNOW_TRY_(int)
+    MOCKITNOW_TRY_(unsigned)
+    MOCKITNOW_TRY_(long)
+    MOCKITNOW_TRY_(unsigned long)
+    MOCKITNOW_TRY_(long long)
+    MOCKITNOW_TRY_(unsigned long long)
+    MOCKITNOW_TRY_(double)
+    MOCKITNOW_TRY_(float)
+    MOCKITNOW_TRY_(bool)
+    MOCKITNOW_TRY_(char)
+#undef MOCKITNOW_TRY_
+  }
+  (void)a;
+  (void)out;
+  return false;
+}
+
+// An expectation for one signature. M: the first parameter is `this`.
+template <bool M, class R, class... P>
+class TypedExpectation : public ExpectationBase {
+ public:
+  using ArgsRef = std::tuple<std::remove_reference_t<P>&...>;
+  static constexpr std::size_t kSelf = M ? 1 : 0;
+  static constexpr std::size_t kCount = sizeof...(P);
+  static constexpr std::size_t kArity = kCount - kSelf;
+  template <std::size_t I>
+  using Param = std::tuple_element_t<I + kSelf, std::tuple<P...>>;
+
+  explicit TypedExpectation(Registration* reg) : ExpectationBase(reg) {}
+
+  // ----- direct API (also reachable from a typed CallHandle) -----
+
+  // Sets one matcher per argument: a value, MockItNow::Any, or Matches(fn).
+  template <class... Ms>
+  TypedExpectation& With(Ms&&... ms) {
+    static_assert(sizeof...(Ms) == kArity,
+                  "MockItNow: With() needs exactly one matcher per argument");
+    WithImpl(std::index_sequence_for<Ms...>{}, std::forward<Ms>(ms)...);
+    return *this;
+  }
+  template <class V>
+  TypedExpectation& Return(V&& v) {
+    static_assert(!std::is_void_v<R>, "MockItNow: Return() on a void function");
+    if constexpr (!std::is_void_v<R>) {
+      ret_.Set(std::forward<V>(v));
+      action_ = ActionKind::kReturn;
+    }
+    return *this;
+  }
+  template <class E>
+  TypedExpectation& Throw(E e) {
+    SetThrow(std::make_exception_ptr(std::move(e)));
+    return *this;
+  }
+  template <class F>
+  TypedExpectation& Invoke(F fn) {
+    if constexpr (std::is_invocable_v<F&, std::remove_reference_t<P>&...>) {
+      invoke_ = [fn](ArgsRef& a) mutable -> R {
+        return std::apply([&](auto&... x) -> R { return fn(x...); }, a);
+      };
+    } else {
+      static_assert(M, "MockItNow: Invoke() callable does not accept the arguments");
+      invoke_ = [fn](ArgsRef& a) mutable -> R {
+        return std::apply(
+            [&](auto&, auto&... x) -> R { return fn(x...); }, a);
+      };
+    }
+    action_ = ActionKind::kInvoke;
+    return *this;
+  }
+  TypedExpectation& CallOriginal() {
+    SetCallOriginal();
+    return *this;
+  }
+  // Writes `v` through out-parameter I (a pointer or non-const reference).
+  template <std::size_t I, class V>
+  TypedExpectation& SetArg(V v) {
+    AddOut<I>(std::move(v));
+    return *this;
+  }
+  TypedExpectation& Times(unsigned n) {
+    min = max = n;
+    return *this;
+  }
+  TypedExpectation& AtLeast(unsigned n) {
+    min = n;
+    if (max < n) max = ~0u;
+    return *this;
+  }
+  TypedExpectation& AtMost(unsigned n) {
+    max = n;
+    if (min > n) min = n;
+    return *this;
+  }
+  TypedExpectation& AnyNumber() {
+    min = 0;
+    max = ~0u;
+    return *this;
+  }
+  // Only calls on this object match (members).
+  TypedExpectation& OnObject(const void* object) {
+    static_assert(M, "MockItNow: OnObject() is for member functions");
+    if constexpr (M) {
+      using Self = std::tuple_element_t<0, std::tuple<P...>>;
+      std::get<0>(matchers_).SetValue(static_cast<Self>(const_cast<void*>(object)));
+    }
+    return *this;
+  }
+
+  // ----- spy results -----
+  using Captured = std::tuple<Storage<Decay<P>>...>;
+  void EnableCapture() { capture_ = true; }
+  const std::vector<Captured>& captured() const { return captured_; }
+
+  // ----- ExpectationBase -----
+  bool Matches(const void* args, std::string* why) const override {
+    const ArgsRef& a = *static_cast<const ArgsRef*>(args);
+    return MatchImpl(a, why, std::make_index_sequence<kCount>{});
+  }
+  std::string DescribeExpected() const override {
+    std::string s = "(";
+    DescribeImpl(s, std::make_index_sequence<kCount>{});
+    s += ")";
+    if constexpr (M) {
+      if (std::get<0>(matchers_).Describe() != "_")
+        s += " on object " + std::get<0>(matchers_).Describe();
+    }
+    return s;
+  }
+  void IgnoreArg(std::size_t index) override {
+    if (!CheckIndex(index, "IgnoreArg")) return;
+    ForIndex<kArity>(index, [&](auto I) { std::get<I + kSelf>(matchers_).SetAny(); });
+  }
+  void IgnoreArgs() override {
+    std::apply([](auto&... m) { (m.SetAny(), ...); }, matchers_);
+  }
+  void MatchArgErased(std::size_t index, ErasedPredicate pred) override {
+    if (!CheckIndex(index, "MatchArg")) return;
+    ForIndex<kArity>(index, [&](auto I) {
+      using D = Decay<Param<I>>;
+      if (*pred.type != typeid(D)) {
+        Usage("MatchArg(" + std::to_string(index) + "): the predicate takes " +
+              Prettify(Demangle(pred.type->name())) + " but argument " +
+              std::to_string(index) + " of " + reg_->name + " is " +
+              Prettify(Demangle(typeid(D).name())));
+        return;
+      }
+      auto fn = pred.fn;
+      std::get<I + kSelf>(matchers_).SetPredicate(
+          [fn](const D& v) { return fn(&v); }, pred.description);
+    });
+  }
+  void SetOutErased(std::size_t index, const std::any& value) override {
+    if (!CheckIndex(index, "SetOut")) return;
+    ForIndex<kArity>(index, [&](auto I) {
+      using T = Param<I>;
+      if constexpr (kOutPointer<T> || kOutReference<T>) {
+        using V = std::remove_cv_t<OutPointee<T>>;
+        if constexpr (std::is_copy_constructible_v<V> && std::is_copy_assignable_v<V>) {
+          if (auto* p = std::any_cast<V>(&value)) {
+            AddOut<I>(*p);
+            return;
+          }
+          if constexpr (std::is_constructible_v<V, const char*>) {
+            if (auto* p = std::any_cast<const char*>(&value)) {
+              AddOut<I>(V(*p));
+              return;
+            }
+          }
+          V converted{};
+          if constexpr (std::is_default_constructible_v<V>) {
+            if (AnyToArithmetic<V>(value, &converted)) {
+              AddOut<I>(converted);
+              return;
+            }
+          }
+        }
+        Usage("SetOut(" + std::to_string(index) + "): the value has type " +
+              Prettify(Demangle(value.type().name())) + " but argument " +
+              std::to_string(index) + " of " + reg_->name + " receives " +
+              Prettify(Demangle(typeid(V).name())));
+      } else {
+        Usage("SetOut(" + std::to_string(index) + "): argument " +
+              std::to_string(index) + " of " + reg_->name + " has type " +
+              Prettify(Demangle(typeid(T).name())) +
+              ", not a pointer or reference to non-const: nothing can be written "
+              "through it");
+      }
+    });
+  }
+  void SetReturnErased(const std::any& value) override {
+    if constexpr (std::is_void_v<R>) {
+      Usage("Return(): " + reg_->name + " returns void");
+    } else {
+      using S = Decay<R>;
+      if constexpr (std::is_copy_constructible_v<S>) {
+        if (auto* p = std::any_cast<S>(&value)) {
+          SetReturnCopy(*p);
+          return;
+        }
+        if constexpr (std::is_constructible_v<S, const char*>) {
+          if (auto* p = std::any_cast<const char*>(&value)) {
+            SetReturnCopy(S(*p));
+            return;
+          }
+        }
+        if constexpr (std::is_default_constructible_v<S>) {
+          S converted{};
+          if (AnyToArithmetic<S>(value, &converted)) {
+            SetReturnCopy(converted);
+            return;
+          }
+        }
+      }
+      Usage("Return(): the value has type " + Prettify(Demangle(value.type().name())) +
+            " but " + reg_->name + " returns " +
+            Prettify(Demangle(typeid(R).name())));
+    }
+  }
+  const std::type_info& ReturnType() const override { return typeid(TypeTag<R>); }
+  void* ReturnHolder() override {
+    action_ = ActionKind::kReturn;
+    return &ret_;
+  }
+
+  // ----- used by the trampoline -----
+
+  // RECORD: every argument becomes the expected value; MockItNow::Out slots
+  // become out-parameters.
+  void CaptureRecorded(ArgsRef& args, Session* s) {
+    CaptureImpl(args, s, std::make_index_sequence<kArity>{});
+  }
+
+  static std::string PrintArgs(const void* args) {
+    const ArgsRef& a = *static_cast<const ArgsRef*>(args);
+    std::string s = "(";
+    PrintImpl(a, s, std::make_index_sequence<kArity>{});
+    return s + ")";
+  }
+
+  R Perform(ArgsRef& args) {
+    for (auto& out : outs_) out(args);
+    if (capture_) CaptureForSpy(args, std::make_index_sequence<kCount>{});
+    switch (action_) {
+      case ActionKind::kThrow:
+        std::rethrow_exception(throw_);
+      case ActionKind::kInvoke:
+        return invoke_(args);
+      case ActionKind::kCallOriginal:
+        return CallThrough(reg_, args);
+      case ActionKind::kReturn:
+        if constexpr (!std::is_void_v<R>) return TakeReturn();
+        return Nothing(reg_);
+      case ActionKind::kNone:
+        break;
+    }
+    return Nothing(reg_);
+  }
+
+  static R CallThrough(Registration* reg, ArgsRef& args) {
+    using Fn = R (*)(P...);
+    Fn body = reinterpret_cast<Fn>(const_cast<unsigned char*>(reg->site));
+    UnguardScope unguard;
+    return std::apply([&](auto&... a) -> R { return body(static_cast<P&&>(a)...); },
+                      args);
+  }
+
+  // What a call returns when nothing says what to return.
+  static R Nothing(Registration* reg) {
+    if constexpr (std::is_void_v<R>) {
+      (void)reg;
+      return;
+    } else if constexpr (!std::is_reference_v<R> && std::is_default_constructible_v<R>) {
+      (void)reg;
+      return R{};
+    } else {
+      std::string msg = "MockItNow: no return value is set for " + reg->name +
+                        ", which returns " + Prettify(Demangle(typeid(R).name())) +
+                        " (a reference or a type without a default constructor): "
+                        "use EXPECT_RETURN(call, value) or Return(value)";
+      reg->session->ReportUsage(msg, reg->loc.file.c_str(), reg->loc.line);
+      throw UnexpectedCallError(msg);
+    }
+  }
+
+  // The value a RECORD call hands back to the test code.
+  static R RecordResult(Registration* reg) {
+    if constexpr (std::is_void_v<R>) {
+      (void)reg;
+      return;
+    } else if constexpr (!std::is_reference_v<R> && std::is_default_constructible_v<R>) {
+      (void)reg;
+      return R{};
+    } else {
+      throw RecordAbort("MockItNow: " + reg->name + " returns " +
+                        Prettify(Demangle(typeid(R).name())) +
+                        ", which a RECORD call cannot make up: record it with "
+                        "EXPECT_RETURN(call, value)");
+    }
+  }
+
+ private:
+  void Usage(const std::string& msg) {
+    reg_->session->ReportUsage("MockItNow: " + msg, loc_.file.c_str(), loc_.line);
+  }
+  bool CheckIndex(std::size_t index, const char* what) {
+    if (index < kArity) return true;
+    Usage(std::string(what) + "(" + std::to_string(index) + "): " + reg_->name +
+          " has " + std::to_string(kArity) + " argument(s), numbered from 0");
+    return false;
+  }
+
+  template <class V>
+  void SetReturnCopy(const V& v) {
+    if constexpr (!std::is_void_v<R>) {
+      ret_.Set(v);
+      action_ = ActionKind::kReturn;
+    }
+  }
+
+  template <class Rr = R>
+  std::enable_if_t<!std::is_void_v<Rr>, Rr> TakeReturn() {
+    if constexpr (std::is_reference_v<R>) {
+      return static_cast<R>(*ret_.ptr);
+    } else if constexpr (std::is_copy_constructible_v<Decay<R>>) {
+      return *ret_.value;
+    } else {
+      if (ret_.taken) {
+        std::string msg = "MockItNow: the move-only value recorded for " + reg_->name +
+                          " was already returned once; give each call its own "
+                          "value (record the call again) or use Invoke()";
+        reg_->session->ReportUsage(msg, loc_.file.c_str(), loc_.line);
+        throw UnexpectedCallError(msg);
+      }
+      ret_.taken = true;
+      return std::move(*ret_.value);
+    }
+  }
+
+  template <std::size_t I, class V>
+  void AddOut(V v) {
+    using T = Param<I>;
+    static_assert(kOutPointer<T> || kOutReference<T>,
+                  "MockItNow: SetArg<I>: argument I is not a pointer or reference "
+                  "to non-const");
+    if constexpr (kOutPointer<T> || kOutReference<T>) {
+      std::get<I + kSelf>(matchers_).SetAny();  // an out-argument is not matched
+      Registration* reg = reg_;
+      std::size_t index = I;
+      outs_.push_back([v = std::move(v), reg, index, this](ArgsRef& a) {
+        if constexpr (kOutPointer<T>) {
+          auto* p = std::get<I + kSelf>(a);
+          if (!p) {
+            reg->session->ReportUsage(
+                "MockItNow: out-parameter " + std::to_string(index) + " of " +
+                    reg->name + " is null in this call; nothing was written",
+                loc_.file.c_str(), loc_.line);
+            return;
+          }
+          *p = v;
+        } else {
+          std::get<I + kSelf>(a) = v;
+        }
+      });
+    }
+  }
+
+  template <class... Ms, std::size_t... Is>
+  void WithImpl(std::index_sequence<Is...>, Ms&&... ms) {
+    (SetMatcher<Is>(std::forward<Ms>(ms)), ...);
+  }
+  template <std::size_t I, class Mm>
+  void SetMatcher(Mm&& m) {
+    using D = Decay<Param<I>>;
+    auto& matcher = std::get<I + kSelf>(matchers_);
+    if constexpr (std::is_same_v<Decay<Mm>, AnyArg>) {
+      matcher.SetAny();
+    } else if constexpr (IsPredicate<Decay<Mm>>::value) {
+      auto fn = m.fn;
+      matcher.SetPredicate([fn](const D& v) { return static_cast<bool>(fn(v)); },
+                           m.description);
+    } else {
+      matcher.SetValue(D(std::forward<Mm>(m)));
+    }
+  }
+  template <class X>
+  struct IsPredicate : std::false_type {};
+  template <class F>
+  struct IsPredicate<PredicateArg<F>> : std::true_type {};
+
+  template <std::size_t... Is>
+  bool MatchImpl(const ArgsRef& a, std::string* why, std::index_sequence<Is...>) const {
+    bool ok = true;
+    // Stop at the first mismatch so `why` names it.
+    ((ok = ok && std::get<Is>(matchers_).Matches(std::get<Is>(a),
+                                                Is >= kSelf ? Is - kSelf : 0, why)),
+     ...);
+    if (!ok && M && why && why->rfind("argument 0 is", 0) == 0 &&
+        std::get<0>(matchers_).Describe() != "_") {
+      // The `this` matcher failed; say so instead of "argument 0".
+    }
+    return ok;
+  }
+  template <std::size_t... Is>
+  void DescribeImpl(std::string& s, std::index_sequence<Is...>) const {
+    bool first = true;
+    ((Is >= kSelf ? (s += first ? "" : ", ", first = false,
+                     s += std::get<Is>(matchers_).Describe(), 0)
+                  : 0),
+     ...);
+  }
+  template <std::size_t... Is>
+  static void PrintImpl(const ArgsRef& a, std::string& s, std::index_sequence<Is...>) {
+    ((s += (Is ? ", " : ""), s += PrintValue(std::get<Is + kSelf>(a))), ...);
+  }
+  template <std::size_t... Is>
+  void CaptureImpl(ArgsRef& a, Session* s, std::index_sequence<Is...>) {
+    (CaptureOne<Is>(std::get<Is + kSelf>(a), s), ...);
+  }
+  template <std::size_t I, class A>
+  void CaptureOne(A& arg, Session* s) {
+    using T = Param<I>;
+    if constexpr (kOutPointer<T>) {
+      if (const OutSlotBase* slot = s->FindOutSlot(static_cast<const void*>(arg))) {
+        SetOutErased(I, slot->value());
+        return;
+      }
+    } else if constexpr (kOutReference<T>) {
+      if (const OutSlotBase* slot = s->FindOutSlot(static_cast<const void*>(&arg))) {
+        SetOutErased(I, slot->value());
+        return;
+      }
+    }
+    using D = Decay<T>;
+    if constexpr (std::is_copy_constructible_v<D>) {
+      std::get<I + kSelf>(matchers_).SetValue(static_cast<const D&>(arg));
+    } else if constexpr (!std::is_lvalue_reference_v<T>) {
+      std::get<I + kSelf>(matchers_).SetValue(std::move(arg));
+    }
+  }
+  template <std::size_t... Is>
+  void CaptureForSpy(ArgsRef& a, std::index_sequence<Is...>) {
+    captured_.emplace_back(CopyIfPossible<P>(std::get<Is>(a))...);
+  }
+  template <class T, class A>
+  static Storage<Decay<T>> CopyIfPossible(A& a) {
+    using D = Decay<T>;
+    if constexpr (kStorable<D> && std::is_copy_constructible_v<D>) {
+      return Storage<D>(std::in_place, a);
+    } else {
+      return Storage<D>{};
+    }
+  }
+
+  std::tuple<ArgMatcher<P>...> matchers_;
+  internal::ReturnHolder<R> ret_;
+  std::vector<std::function<void(ArgsRef&)>> outs_;
+  std::function<R(ArgsRef&)> invoke_;
+  bool capture_ = false;
+  std::vector<Captured> captured_;
+};
+
+// The function the thunk jumps to: same signature as the mocked function.
+template <bool M, class R, class... P>
+struct Trampoline {
+  using E = TypedExpectation<M, R, P...>;
+
+  static R Call(P... p) {
+    ThreadState& ts = TS();
+    Registration* reg = ts.current;
+    ts.current = nullptr;
+    return Handle(reg, p...);
+  }
+
+  static R Handle(Registration* reg, std::remove_reference_t<P>&... p) {
+    GuardScope guard;
+    typename E::ArgsRef args(p...);
+    Session* s = reg->session;
+    std::unique_lock<std::recursive_mutex> lock(s->mutex, std::defer_lock);
+    if (s->intercept_all_threads) lock.lock();
+    if (s->phase == Phase::kRecord) {
+      auto e = std::make_unique<E>(reg);
+      e->CaptureRecorded(args, s);
+      s->AddRecorded(std::move(e));
+      return E::RecordResult(reg);
+    }
+    ++reg->calls;
+    ExpectationBase* chosen = s->Select(reg, &args, &E::PrintArgs);
+    if (!chosen) return E::Nothing(reg);
+    return static_cast<E*>(chosen)->Perform(args);
+  }
+};
+
+// What MockItNow needs to know about a function pointer type.
+template <class F>
+struct FnTraits {
+  static constexpr bool kSupported = false;
+};
+
+#define MOCKITNOW_FREE_TRAITS_(NOEXCEPT, IS_NOEXCEPT)                        \
+  template <class R, class... A>                                             \
+  struct FnTraits<R (*)(A...) NOEXCEPT> {                                    \
+    static constexpr bool kSupported = true;                                 \
+    static constexpr bool kMember = false;                                   \
+    static constexpr bool kNoexcept = IS_NOEXCEPT;                           \
+    static constexpr bool kConst = false;                                    \
+    using Class = void;                                                      \
+    using Ret = R;                                                           \
+    using UserSig = R(A...);                                                 \
+    using T = Trampoline<false, R, A...>;                                    \
+    static constexpr std::size_t kArity = sizeof...(A);                      \
+  };                                                                         \
+  template <class R, class... A>                                             \
+  struct FnTraits<R (*)(A..., ...) NOEXCEPT> {                               \
+    static constexpr bool kSupported = false;                                \
+    static constexpr bool kVariadic = true;                                  \
+  };
+MOCKITNOW_FREE_TRAITS_(, false)
+MOCKITNOW_FREE_TRAITS_(noexcept, true)
+#undef MOCKITNOW_FREE_TRAITS_
+
+#define MOCKITNOW_MEMBER_TRAITS_(QUALS, CONSTNESS, IS_CONST, IS_NOEXCEPT)    \
+  template <class R, class C, class... A>                                    \
+  struct FnTraits<R (C::*)(A...) QUALS> {                                    \
+    static constexpr bool kSupported = true;                                 \
+    static constexpr bool kMember = true;                                    \
+    static constexpr bool kNoexcept = IS_NOEXCEPT;                           \
+    static constexpr bool kConst = IS_CONST;                                 \
+    using Class = C;                                                         \
+    using Ret = R;                                                           \
+    using UserSig = R(A...);                                                 \
+    using T = Trampoline<true, R, CONSTNESS C*, A...>;                       \
+    static constexpr std::size_t kArity = sizeof...(A);                      \
+  };
+MOCKITNOW_MEMBER_TRAITS_(, , false, false)
+MOCKITNOW_MEMBER_TRAITS_(const, const, true, false)
+MOCKITNOW_MEMBER_TRAITS_(&, , false, false)
+MOCKITNOW_MEMBER_TRAITS_(const&, const, true, false)
+MOCKITNOW_MEMBER_TRAITS_(&&, , false, false)
+MOCKITNOW_MEMBER_TRAITS_(const&&, const, true, false)
+MOCKITNOW_MEMBER_TRAITS_(noexcept, , false, true)
+MOCKITNOW_MEMBER_TRAITS_(const noexcept, const, true, true)
+MOCKITNOW_MEMBER_TRAITS_(& noexcept, , false, true)
+MOCKITNOW_MEMBER_TRAITS_(const& noexcept, const, true, true)
+#undef MOCKITNOW_MEMBER_TRAITS_
+
+template <class F>
+std::string PrettyParams() {
+  using Tr = FnTraits<F>;
+  std::string s = ParamsOf(Prettify(Demangle(typeid(typename Tr::UserSig).name())));
+  if (Tr::kConst) s += " const";
+  return s;
+}
+
+template <class F>
+SignatureInfo MakeSignatureInfo() {
+  using Tr = FnTraits<F>;
+  SignatureInfo info;
+  info.signature = &typeid(F);
+  info.target = reinterpret_cast<void*>(&Tr::T::Call);
+  info.is_noexcept = Tr::kNoexcept;
+  info.is_member = Tr::kMember;
+  info.arity = Tr::kArity;
+  info.pretty_params = &PrettyParams<F>;
+  return info;
+}
+
+// Resolves a pointer-to-member to the address of the code it names.
+// Itanium ABI: {ptr, adj}; ptr odd = virtual (vtable offset + 1).
+const void* ResolveVirtual(const std::type_info& cls, std::size_t vtable_offset,
+                           const void* object, std::string* error);
+
+template <class F>
+const void* CodeAddress(F fn, const void* object, std::string* error) {
+  if constexpr (std::is_member_function_pointer_v<F>) {
+    static_assert(sizeof(F) == 2 * sizeof(void*), "unexpected member pointer ABI");
+    std::uintptr_t words[2];
+    std::memcpy(words, &fn, sizeof words);
+    if (words[1] != 0) {
+      *error = "the member pointer adjusts `this` (a base-class member seen "
+               "through a derived class); register it through the class that "
+               "declares it";
+      return nullptr;
+    }
+    if (words[0] & 1) {
+      return ResolveVirtual(typeid(typename FnTraits<F>::Class), words[0] - 1, object,
+                            error);
+    }
+    return reinterpret_cast<const void*>(words[0]);
+  } else {
+    (void)object;
+    (void)error;
+    return reinterpret_cast<const void*>(fn);
+  }
+}
+
+}  // namespace internal
+}  // namespace MockItNow
+
+#endif  // MOCKITNOW_INTERNAL_TYPED_H_

@@ -1,0 +1,136 @@
+// Finds the hook call at the entry of an x86 (32- or 64-bit) function.
+//
+// Registration must know, exactly, which return address the thunk will see
+// for a function, and must refuse functions that have no hook: a silent
+// no-op mock is the worst failure a mocking library can have. The encodings
+// accepted are the ones gcc, clang and the linkers emit for -mfentry:
+//   [endbr64|endbr32] e8 rel32        direct call (clang, gcc -fno-pie, i386)
+//   [endbr64]         ff 15 disp32    call through the GOT (gcc PIE)
+//   [endbr64]         67 e8 rel32     GOT call relaxed by the linker
+// A function address taken from a non-PIE executable may be a PLT stub
+// (ff 25 / f2 ff 25 / endbr64 + bnd jmp); it is followed through its GOT slot.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "MockItNow/internal/platform.h"
+
+namespace MockItNow {
+namespace internal {
+namespace {
+
+using Byte = unsigned char;
+constexpr bool k64 = sizeof(void*) == 8;
+
+std::int32_t Rel32(const Byte* p) {
+  std::int32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+const Byte* LoadPointer(const Byte* slot) {
+  const Byte* v;
+  std::memcpy(&v, slot, sizeof v);
+  return v;
+}
+
+const Byte* SkipEndbr(const Byte* p) {
+  if (p[0] == 0xf3 && p[1] == 0x0f && p[2] == 0x1e &&
+      (p[3] == 0xfa || p[3] == 0xfb))
+    return p + 4;
+  return p;
+}
+
+// If `p` is a PLT stub with a resolvable slot, return what it jumps to.
+const Byte* FollowPlt(const Byte* p) {
+  for (int hop = 0; hop < 4; ++hop) {
+    const Byte* q = SkipEndbr(p);
+    int len = 0;
+    if (q[0] == 0xf2 && q[1] == 0xff && q[2] == 0x25) {
+      q += 1;  // bnd prefix
+      len = 7;
+    } else if (q[0] == 0xff && q[1] == 0x25) {
+      len = 6;
+    } else {
+      return p;
+    }
+    const Byte* slot = k64 ? q + 6 + Rel32(q + 2)
+                           : reinterpret_cast<const Byte*>(
+                                 static_cast<std::uintptr_t>(
+                                     static_cast<std::uint32_t>(Rel32(q + 2))));
+    (void)len;
+    p = LoadPointer(slot);
+  }
+  return p;
+}
+
+std::string Hex(const void* p) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%p", p);
+  return buf;
+}
+
+std::string FirstBytes(const Byte* p) {
+  std::string s;
+  char b[4];
+  for (int i = 0; i < 8; ++i) {
+    std::snprintf(b, sizeof b, "%02x", p[i]);
+    if (i) s += ' ';
+    s += b;
+  }
+  return s;
+}
+
+}  // namespace
+
+EntryInfo DecodeEntry(const void* fn) {
+  EntryInfo info;
+  if (!fn) {
+    info.error = "the function address is null";
+    return info;
+  }
+  const Byte* entry = FollowPlt(static_cast<const Byte*>(fn));
+  const Byte* q = SkipEndbr(entry);
+  const Byte* target = nullptr;
+  const Byte* site = nullptr;
+  if (q[0] == 0xe8) {
+    site = q + 5;
+    target = site + Rel32(q + 1);
+  } else if (q[0] == 0x67 && q[1] == 0xe8) {
+    site = q + 6;
+    target = site + Rel32(q + 2);
+  } else if (q[0] == 0xff && q[1] == 0x15) {
+    site = q + 6;
+    const Byte* slot =
+        k64 ? site + Rel32(q + 2)
+            : reinterpret_cast<const Byte*>(static_cast<std::uintptr_t>(
+                  static_cast<std::uint32_t>(Rel32(q + 2))));
+    target = LoadPointer(slot);
+  } else {
+    info.entry = entry;
+    info.error = "its entry at " + Hex(entry) + " has no hook call (first bytes: " +
+                 FirstBytes(entry) +
+                 "); compile the code under test with -pg -mfentry "
+                 "(CMake: mockitnow_instrument(<target>)) and define the "
+                 "function outside the test's translation unit";
+    return info;
+  }
+  target = FollowPlt(target);
+  const Byte* hook = FollowPlt(reinterpret_cast<const Byte*>(&__fentry__));
+  if (target != hook) {
+    info.entry = entry;
+    info.error = "its entry calls " + Hex(target) +
+                 ", not MockItNow's __fentry__ at " + Hex(hook) +
+                 "; another __fentry__ (glibc's profiling hook?) won symbol "
+                 "resolution: link MockItNow::MockItNow into the executable and "
+                 "export its symbols (ENABLE_EXPORTS / -rdynamic) when the code "
+                 "under test is a shared library";
+    return info;
+  }
+  info.entry = entry;
+  info.site = site;
+  return info;
+}
+
+}  // namespace internal
+}  // namespace MockItNow

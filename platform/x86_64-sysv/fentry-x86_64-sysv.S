@@ -1,0 +1,142 @@
+/* The x86-64 System V hook thunk: `__fentry__`, called by `-pg -mfentry`
+ * before the prologue of every instrumented function.
+ *
+ * At entry nothing of the instrumented function has run: every argument is
+ * where its caller put it (rdi rsi rdx rcx r8 r9, xmm0-7 incl. upper ymm/zmm
+ * halves, rax = vector-register count for varargs, r10 = static chain, the
+ * stack above the two return addresses). The slow path therefore saves all of
+ * them, asks the dispatcher, restores all of them bit for bit and then either
+ * returns into the body or jumps to the typed mock with the caller's frame.
+ *
+ * Stack at entry:   0(%rsp) = return address into the body ("site")
+ *                   8(%rsp) = return address into the caller
+ *
+ * Saved block (64-byte aligned, 640 bytes), offsets used below:
+ *     0..63   rdi rsi rdx rcx r8 r9 rax r10
+ *    64       the dispatcher's answer
+ *   128..639  vector registers 0-7, one 64-byte slot each
+ */
+#define SAVE_SIZE 640
+#define VEC 128
+
+        .text
+        .globl  __fentry__
+        .type   __fentry__, @function
+        .p2align 4
+__fentry__:
+        .cfi_startproc
+        cmpb    $0, mockitnow_active(%rip)   /* anything registered at all?   */
+        jne     .Lslow                       /* yes: ask the dispatcher       */
+        ret                                  /* no: straight into the body    */
+
+.Lslow:
+        pushq   %rbp                         /* frame for the unwinder        */
+        .cfi_adjust_cfa_offset 8
+        .cfi_rel_offset %rbp, 0
+        movq    %rsp, %rbp                   /* rbp = frame base              */
+        .cfi_def_cfa_register %rbp
+        andq    $-64, %rsp                   /* align for aligned vector moves*/
+        subq    $SAVE_SIZE, %rsp             /* room for the saved block      */
+        movq    %rdi, 0(%rsp)                /* 1st integer argument          */
+        movq    %rsi, 8(%rsp)                /* 2nd integer argument          */
+        movq    %rdx, 16(%rsp)               /* 3rd (also 2nd return reg)     */
+        movq    %rcx, 24(%rsp)               /* 4th integer argument          */
+        movq    %r8, 32(%rsp)                /* 5th integer argument          */
+        movq    %r9, 40(%rsp)                /* 6th integer argument          */
+        movq    %rax, 48(%rsp)               /* varargs vector count          */
+        movq    %r10, 56(%rsp)               /* static chain (nested funcs)   */
+        cmpb    $1, mockitnow_vector_mode(%rip) /* which vector width?        */
+        ja      .Lsave_zmm                   /* 2: AVX-512                    */
+        je      .Lsave_ymm                   /* 1: AVX                        */
+        movaps  %xmm0, VEC+0*64(%rsp)        /* 0: SSE only, xmm0..xmm7       */
+        movaps  %xmm1, VEC+1*64(%rsp)
+        movaps  %xmm2, VEC+2*64(%rsp)
+        movaps  %xmm3, VEC+3*64(%rsp)
+        movaps  %xmm4, VEC+4*64(%rsp)
+        movaps  %xmm5, VEC+5*64(%rsp)
+        movaps  %xmm6, VEC+6*64(%rsp)
+        movaps  %xmm7, VEC+7*64(%rsp)
+        jmp     .Lcall
+.Lsave_ymm:
+        vmovaps %ymm0, VEC+0*64(%rsp)        /* full 256-bit argument regs    */
+        vmovaps %ymm1, VEC+1*64(%rsp)
+        vmovaps %ymm2, VEC+2*64(%rsp)
+        vmovaps %ymm3, VEC+3*64(%rsp)
+        vmovaps %ymm4, VEC+4*64(%rsp)
+        vmovaps %ymm5, VEC+5*64(%rsp)
+        vmovaps %ymm6, VEC+6*64(%rsp)
+        vmovaps %ymm7, VEC+7*64(%rsp)
+        jmp     .Lcall
+.Lsave_zmm:
+        vmovaps %zmm0, VEC+0*64(%rsp)        /* full 512-bit argument regs    */
+        vmovaps %zmm1, VEC+1*64(%rsp)
+        vmovaps %zmm2, VEC+2*64(%rsp)
+        vmovaps %zmm3, VEC+3*64(%rsp)
+        vmovaps %zmm4, VEC+4*64(%rsp)
+        vmovaps %zmm5, VEC+5*64(%rsp)
+        vmovaps %zmm6, VEC+6*64(%rsp)
+        vmovaps %zmm7, VEC+7*64(%rsp)
+.Lcall:
+        movq    8(%rbp), %rdi                /* arg 1: site (our return addr) */
+        movq    %rsp, %rsi                   /* arg 2: the saved block        */
+        call    mockitnow_dispatch           /* C++: null or a target address */
+        movq    %rax, 64(%rsp)               /* keep the answer               */
+        cmpb    $1, mockitnow_vector_mode(%rip) /* restore the same width     */
+        ja      .Lload_zmm
+        je      .Lload_ymm
+        movaps  VEC+0*64(%rsp), %xmm0        /* SSE: xmm0..xmm7 back          */
+        movaps  VEC+1*64(%rsp), %xmm1
+        movaps  VEC+2*64(%rsp), %xmm2
+        movaps  VEC+3*64(%rsp), %xmm3
+        movaps  VEC+4*64(%rsp), %xmm4
+        movaps  VEC+5*64(%rsp), %xmm5
+        movaps  VEC+6*64(%rsp), %xmm6
+        movaps  VEC+7*64(%rsp), %xmm7
+        jmp     .Lgprs
+.Lload_ymm:
+        vmovaps VEC+0*64(%rsp), %ymm0        /* AVX: ymm0..ymm7 back          */
+        vmovaps VEC+1*64(%rsp), %ymm1
+        vmovaps VEC+2*64(%rsp), %ymm2
+        vmovaps VEC+3*64(%rsp), %ymm3
+        vmovaps VEC+4*64(%rsp), %ymm4
+        vmovaps VEC+5*64(%rsp), %ymm5
+        vmovaps VEC+6*64(%rsp), %ymm6
+        vmovaps VEC+7*64(%rsp), %ymm7
+        jmp     .Lgprs
+.Lload_zmm:
+        vmovaps VEC+0*64(%rsp), %zmm0        /* AVX-512: zmm0..zmm7 back      */
+        vmovaps VEC+1*64(%rsp), %zmm1
+        vmovaps VEC+2*64(%rsp), %zmm2
+        vmovaps VEC+3*64(%rsp), %zmm3
+        vmovaps VEC+4*64(%rsp), %zmm4
+        vmovaps VEC+5*64(%rsp), %zmm5
+        vmovaps VEC+6*64(%rsp), %zmm6
+        vmovaps VEC+7*64(%rsp), %zmm7
+.Lgprs:
+        movq    0(%rsp), %rdi                /* integer arguments back        */
+        movq    8(%rsp), %rsi
+        movq    16(%rsp), %rdx
+        movq    24(%rsp), %rcx
+        movq    32(%rsp), %r8
+        movq    40(%rsp), %r9
+        movq    48(%rsp), %rax               /* varargs count back            */
+        movq    56(%rsp), %r10               /* static chain back             */
+        movq    64(%rsp), %r11               /* r11: scratch, never an arg    */
+        testq   %r11, %r11                   /* redirect?                     */
+        jnz     .Lredirect
+        leave                                /* rsp = rbp + 8, rbp restored   */
+        .cfi_remember_state
+        .cfi_def_cfa %rsp, 8
+        ret                                  /* continue into the real body   */
+.Lredirect:
+        .cfi_restore_state
+        leave                                /* rsp -> return into the body   */
+        .cfi_def_cfa %rsp, 8
+        addq    $8, %rsp                     /* drop it: rsp as at fn entry   */
+        /* CFA stays rsp+8: from here we unwind as if the caller had called
+         * the thunk directly, which is what the jump makes true. */
+        jmp     *%r11                        /* tail-jump to the typed mock   */
+        .cfi_endproc
+        .size   __fentry__, .-__fentry__
+
+        .section .note.GNU-stack,"",@progbits
