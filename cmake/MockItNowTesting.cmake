@@ -27,3 +27,23 @@ endif()
 if(NOT TARGET GTest::gmock AND TARGET GTest::GMock)
   add_library(GTest::gmock ALIAS GTest::GMock)
 endif()
+
+# mockitnow_add_gtest(<name> SOURCES ... [LIBS ...] [LABELS ...])
+# A GoogleTest executable whose tests ctest discovers one by one.
+function(mockitnow_add_gtest name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "NO_MAIN" "" "SOURCES;LIBS;LABELS")
+  add_executable(${name} ${ARG_SOURCES})
+  set(_main GTest::gtest_main)
+  if(ARG_NO_MAIN)
+    set(_main GTest::gtest)
+  endif()
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} MockItNow::MockItNow ${_main})
+  set(_labels ${ARG_LABELS})
+  if(NOT _labels)
+    set(_labels unit)
+  endif()
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES LABELS "${_labels}" TIMEOUT 300)
+endfunction()
