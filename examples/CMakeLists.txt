@@ -1,0 +1,1 @@
+# Examples are added in examples/<name>/

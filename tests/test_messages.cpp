@@ -1,0 +1,212 @@
+// Golden tests: the exact text of every kind of failure message.
+//
+// File names are replaced by FILE and line numbers are taken from __LINE__,
+// so the expected text below is exactly what a user reads.
+#include <string>
+
+#include "cut/basics.h"
+#include "test_support.h"
+
+using mockitnow_test::CollectFailures;
+using mockitnow_test::Normalize;
+using Kind = MockItNow::Failure::Kind;
+
+namespace {
+std::string L(int line) { return std::to_string(line); }
+std::string Msg(const CollectFailures& c, std::size_t i) {
+  return Normalize(c.failures.at(i).message, __FILE__);
+}
+}  // namespace
+
+TEST(Messages, UnexpectedCall) {
+  CollectFailures c;
+  int reg_line = 0;
+  {
+    MockItNow::Mocker mocker;
+    reg_line = __LINE__ + 1;
+    REGISTER(Inventory::Reserve);
+    RECORD {}
+    Inventory inv;
+    REPLAY { inv.Reserve(3, "apples"); }
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_EQ(c.failures[0].kind, Kind::kUnexpectedCall);
+  EXPECT_EQ(Msg(c, 0),
+            "Unexpected call to Inventory::Reserve(int, std::string const&)\n"
+            "  Arguments: (3, \"apples\")\n"
+            "  Nothing was recorded or expected for this function (registered at FILE:" +
+                L(reg_line) + ")");
+  EXPECT_EQ(c.failures[0].line, reg_line);
+}
+
+TEST(Messages, WrongArguments) {
+  CollectFailures c;
+  int line = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Inventory::Reserve);
+    Inventory inv;
+    RECORD {
+      line = __LINE__ + 1;
+      EXPECT_RETURN(inv.Reserve(3, "apples"), true);
+    }
+    REPLAY { inv.Reserve(3, "pears"); }
+  }
+  ASSERT_EQ(c.failures.size(), 2u) << c.All();
+  EXPECT_EQ(c.failures[0].kind, Kind::kWrongArguments);
+  EXPECT_EQ(Msg(c, 0),
+            "Unexpected arguments in call to Inventory::Reserve(int, std::string const&)\n"
+            "    Actual: (3, \"pears\")\n"
+            "  Expected: (3, \"apples\")  (recorded at FILE:" + L(line) + ")\n"
+            "  Mismatch: argument 1 is \"pears\", expected \"apples\"");
+  EXPECT_EQ(c.failures[0].line, line);
+  EXPECT_EQ(c.failures[1].kind, Kind::kMissingCall);
+}
+
+TEST(Messages, MissingCall) {
+  CollectFailures c;
+  int line = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    RECORD {
+      line = __LINE__ + 1;
+      EXPECT_RETURN(Basics::Add(1, 2), 3).Times(2);
+    }
+    REPLAY { Basics::Add(1, 2); }
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_EQ(c.failures[0].kind, Kind::kMissingCall);
+  EXPECT_EQ(Msg(c, 0),
+            "Missing call to Basics::Add(int, int)\n"
+            "  Expected: (1, 2)  (recorded at FILE:" + L(line) + ")\n"
+            "  Called 1 time(s), expected 2");
+}
+
+TEST(Messages, MissingBareRecordedCallNamesItsPositionInTheBlock) {
+  CollectFailures c;
+  int line = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Log);
+    line = __LINE__ + 1;
+    RECORD {
+      Basics::Log("first");
+      Basics::Log("second");
+    }
+    REPLAY { Basics::Log("first"); }
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_EQ(Msg(c, 0),
+            "Missing call to Basics::Log(char const*)\n"
+            "  Expected: (\"second\")  (recorded at FILE:" + L(line) +
+                " (call 2 of the RECORD block))\n"
+                "  Called 0 time(s), expected 1");
+}
+
+TEST(Messages, TooManyCalls) {
+  CollectFailures c;
+  int line = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Twice);
+    RECORD {
+      line = __LINE__ + 1;
+      EXPECT_RETURN(Basics::Twice(4), 8);
+    }
+    REPLAY {
+      Basics::Twice(4);
+      Basics::Twice(4);
+    }
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_EQ(c.failures[0].kind, Kind::kTooManyCalls);
+  EXPECT_EQ(Msg(c, 0),
+            "Too many calls to Basics::Twice(int)\n"
+            "  Arguments: (4)\n"
+            "  Expected 1 call(s); this is call 2 (last expectation recorded at FILE:" +
+                L(line) + ")");
+}
+
+TEST(Messages, WrongOrder) {
+  CollectFailures c;
+  int add_line = 0, twice_line = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    REGISTER(Basics::Twice);
+    RECORD {
+      add_line = __LINE__ + 1;
+      EXPECT_RETURN(Basics::Add(1, 1), 2);
+      twice_line = __LINE__ + 1;
+      EXPECT_RETURN(Basics::Twice(5), 10);
+    }
+    REPLAY {
+      Basics::Twice(5);
+      Basics::Add(1, 1);
+    }
+  }
+  ASSERT_GE(c.failures.size(), 1u) << c.All();
+  EXPECT_EQ(c.failures[0].kind, Kind::kWrongOrder);
+  EXPECT_EQ(Msg(c, 0),
+            "Call out of order: Basics::Twice(int)\n"
+            "    Arguments: (5)\n"
+            "  It was recorded at FILE:" + L(twice_line) +
+                ", but this call was expected first:\n"
+                "    Basics::Add(int, int) with (1, 1) recorded at FILE:" + L(add_line));
+}
+
+TEST(Messages, ConstMemberAndIgnoredArgument) {
+  CollectFailures c;
+  int line = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Inventory::Count);
+    Inventory inv;
+    RECORD {
+      line = __LINE__ + 1;
+      EXPECT_RETURN(inv.Count(1), 3).IgnoreArg(0);
+    }
+    REPLAY {}
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_EQ(Msg(c, 0),
+            "Missing call to Inventory::Count(int) const\n"
+            "  Expected: (_)  (recorded at FILE:" + L(line) + ")\n"
+            "  Called 0 time(s), expected 1");
+}
+
+TEST(Messages, PredicateMismatchIsDescribed) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Twice);
+    RECORD {
+      EXPECT_RETURN(Basics::Twice(0), 1).MatchArg(0, [](int v) { return v > 10; }, "> 10");
+    }
+    REPLAY { Basics::Twice(3); }
+  }
+  ASSERT_EQ(c.failures.size(), 2u) << c.All();
+  EXPECT_NE(c.failures[0].message.find(
+                "  Mismatch: argument 0 is 3, which does not satisfy > 10"),
+            std::string::npos)
+      << c.failures[0].message;
+  EXPECT_NE(c.failures[0].message.find("  Expected: (> 10)"), std::string::npos);
+}
+
+TEST(Messages, ValuesWithoutOstreamPrintAsBytes) {
+  EXPECT_EQ(MockItNow::internal::PrintBytes("\x01\x02\x03", 3), "3-byte object <01 02-03>");
+  EXPECT_EQ(MockItNow::internal::PrintValue(true), "true");
+  EXPECT_EQ(MockItNow::internal::PrintValue('a'), "'a' (97)");
+  EXPECT_EQ(MockItNow::internal::PrintValue(std::string("s")), "\"s\"");
+  EXPECT_EQ(MockItNow::internal::PrintValue(static_cast<const char*>(nullptr)), "NULL");
+  EXPECT_EQ(MockItNow::internal::PrintValue(0.5), "0.5");
+}
+
+TEST(Messages, NamesAreDemangledAndPrettified) {
+  using MockItNow::internal::Demangle;
+  using MockItNow::internal::ParamsOf;
+  using MockItNow::internal::Prettify;
+  EXPECT_EQ(ParamsOf(Prettify(Demangle(typeid(bool(int, const std::string&)).name()))),
+            "(int, std::string const&)");
+}

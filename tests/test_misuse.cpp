@@ -1,0 +1,198 @@
+// Misuse gets a clear error, never a crash or a silently wrong mock.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "cut/basics.h"
+#include "test_support.h"
+
+using mockitnow_test::CollectFailures;
+using Kind = MockItNow::Failure::Kind;
+
+namespace {
+// Runs `fn`, expects MockItNow::UsageError, returns its message.
+template <class F>
+std::string UsageMessage(F fn) {
+  try {
+    fn();
+  } catch (const MockItNow::UsageError& e) {
+    return e.what();
+  }
+  return "<no UsageError>";
+}
+bool Contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+}  // namespace
+
+TEST(Misuse, RegisteringAFunctionWithoutInstrumentationIsAClearError) {
+  MockItNow::Mocker mocker;
+  std::string msg = UsageMessage([] { REGISTER(NotInstrumented); });
+  EXPECT_TRUE(Contains(msg, "cannot mock NotInstrumented(int)")) << msg;
+  EXPECT_TRUE(Contains(msg, "has no hook call")) << msg;
+  EXPECT_TRUE(Contains(msg, "-pg -mfentry")) << msg;
+  EXPECT_TRUE(Contains(msg, "mockitnow_instrument")) << msg;
+  // ... and the function still runs for real.
+  EXPECT_EQ(NotInstrumented(1), 1001);
+}
+
+TEST(Misuse, RegisterWithoutAMocker) {
+  std::string msg = UsageMessage([] { REGISTER(Basics::Add); });
+  EXPECT_TRUE(Contains(msg, "needs a MockItNow::Mocker alive on this thread")) << msg;
+}
+
+TEST(Misuse, RecordWithoutAMocker) {
+  std::string msg = UsageMessage([] { RECORD {} });
+  EXPECT_TRUE(Contains(msg, "RECORD")) << msg;
+  EXPECT_TRUE(Contains(msg, "needs a MockItNow::Mocker")) << msg;
+}
+
+TEST(Misuse, TwoMockersAliveAtOnce) {
+  MockItNow::Mocker first;
+  std::string msg = UsageMessage([] { MockItNow::Mocker second; });
+  EXPECT_TRUE(Contains(msg, "is still alive on this thread")) << msg;
+}
+
+TEST(Misuse, MockerOutlivingItsTestIsDetectedByTheNextOne) {
+  auto leaked = std::make_unique<MockItNow::Mocker>();
+  std::string msg = UsageMessage([] { MockItNow::Mocker next; });
+  EXPECT_TRUE(Contains(msg, "is still alive")) << msg;
+  leaked.reset();
+  MockItNow::Mocker now_fine;  // and after it is gone, a new one works
+}
+
+TEST(Misuse, ReplayBeforeRecord) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    REPLAY {}
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_EQ(c.failures[0].kind, Kind::kUsage);
+  EXPECT_TRUE(Contains(c.failures[0].message, "REPLAY without a RECORD block"));
+}
+
+TEST(Misuse, RecordAfterReplay) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    RECORD {}
+    REPLAY {}
+    RECORD {}
+  }
+  EXPECT_TRUE(Contains(c.All(), "RECORD after REPLAY")) << c.All();
+}
+
+TEST(Misuse, RecordWithoutReplay) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    RECORD { EXPECT_RETURN(Basics::Add(1, 1), 2); }
+  }
+  EXPECT_TRUE(Contains(c.All(), "a RECORD block without a REPLAY block")) << c.All();
+  EXPECT_TRUE(c.Has(Kind::kMissingCall));
+}
+
+TEST(Misuse, RegisteringTwice) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Add);
+  REGISTER(Basics::Add);
+  ASSERT_EQ(c.failures.size(), 1u);
+  EXPECT_TRUE(Contains(c.failures[0].message, "Basics::Add(int, int) is registered twice"));
+}
+
+TEST(Misuse, ExpectReturnOutsideRecord) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Add);
+  EXPECT_RETURN(Basics::Add(1, 1), 2);
+  ASSERT_EQ(c.failures.size(), 1u);
+  EXPECT_TRUE(Contains(c.failures[0].message, "outside a RECORD block"));
+}
+
+TEST(Misuse, ExpectReturnOnAnUnregisteredFunction) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Twice);
+    RECORD { EXPECT_RETURN(Basics::Add(1, 1), 2); }
+    REPLAY {}
+  }
+  EXPECT_TRUE(Contains(c.All(), "did not reach a registered function")) << c.All();
+}
+
+TEST(Misuse, ReturnValueOfTheWrongType) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Greet);
+  RECORD {
+    Basics::Greet("a");
+    LAST_CALL().Return(42);
+  }
+  EXPECT_TRUE(Contains(c.All(), "the value has type int but Basics::Greet(std::string "
+                                "const&) returns std::string"))
+      << c.All();
+  REPLAY { Basics::Greet("a"); }
+}
+
+TEST(Misuse, ArgumentIndexOutOfRange) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  RECORD {
+    EXPECT_RETURN(Basics::Twice(1), 2).IgnoreArg(3);
+  }
+  REPLAY { Basics::Twice(1); }
+  EXPECT_TRUE(Contains(c.All(), "IgnoreArg(3): Basics::Twice(int) has 1 argument(s)"))
+      << c.All();
+}
+
+TEST(Misuse, SetOutOnAnInputArgument) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  RECORD { EXPECT_RETURN(Basics::Twice(1), 2).SetOut(0, 5); }
+  REPLAY { Basics::Twice(1); }
+  EXPECT_TRUE(Contains(c.All(), "not a pointer or reference to non-const")) << c.All();
+}
+
+TEST(Misuse, PredicateOfTheWrongType) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  RECORD {
+    EXPECT_RETURN(Basics::Twice(1), 2).MatchArg(0, [](const std::string&) { return true; });
+  }
+  REPLAY { Basics::Twice(1); }
+  EXPECT_TRUE(Contains(c.All(), "the predicate takes std::string but argument 0")) << c.All();
+}
+
+TEST(Misuse, UnexpectedCallStillReturnsSafely) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Greet);
+    RECORD {}
+    REPLAY { EXPECT_EQ(Basics::Greet("x"), ""); }  // reported, default value
+  }
+  EXPECT_TRUE(c.Has(Kind::kUnexpectedCall));
+}
+
+TEST(Misuse, ExceptionLeavingReplaySkipsVerificationOfThatBlock) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    RECORD { EXPECT_RETURN(Basics::Add(1, 1), 2); }
+    try {
+      REPLAY { throw std::runtime_error("test aborted"); }
+    } catch (const std::runtime_error&) {
+    }
+  }
+  // The Mocker still verifies at destruction: the missing call is reported.
+  EXPECT_TRUE(c.Has(Kind::kMissingCall)) << c.All();
+}
