@@ -196,3 +196,52 @@ TEST(Misuse, ExceptionLeavingReplaySkipsVerificationOfThatBlock) {
   // The Mocker still verifies at destruction: the missing call is reported.
   EXPECT_TRUE(c.Has(Kind::kMissingCall)) << c.All();
 }
+
+TEST(Misuse, ThrowFromANoexceptFunctionIsRefused) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Safe);
+    RECORD { EXPECT_THROW(Basics::Safe(1), std::runtime_error("would terminate")); }
+    REPLAY { EXPECT_EQ(Basics::Safe(1), 0); }  // refused: returns the default instead
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_TRUE(Contains(c.failures[0].message,
+                       "Basics::Safe(int) is noexcept: an exception thrown by its mock "
+                       "would call std::terminate"))
+      << c.All();
+}
+
+TEST(Misuse, ReferenceReturnWithoutAValueThrowsAClearError) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Name);
+  RECORD {
+    // A bare call cannot make up a reference: the error says what to write.
+    std::string msg = UsageMessage([] { Basics::Name(); });
+    EXPECT_TRUE(Contains(msg, "record it with EXPECT_RETURN(call, value)")) << msg;
+  }
+  REPLAY {}
+}
+
+TEST(Misuse, UnexpectedCallOfAReferenceReturningFunction) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Name);
+    RECORD {}
+    REPLAY {
+      EXPECT_THROW(Basics::Name(), MockItNow::UnexpectedCallError);
+    }
+  }
+  EXPECT_TRUE(c.Has(Kind::kUnexpectedCall)) << c.All();
+  EXPECT_TRUE(Contains(c.All(), "no return value is set for Basics::Name()")) << c.All();
+}
+
+TEST(Misuse, ReferenceReturnIsReturnedAsRecorded) {
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Name);
+  std::string mine = "mocked name";
+  RECORD { EXPECT_RETURN(Basics::Name(), mine); }
+  REPLAY { EXPECT_EQ(&Basics::Name(), &mine); }
+}

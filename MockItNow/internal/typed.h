@@ -141,6 +141,10 @@ class ArgMatcher {
     desc_ = std::move(desc);
     kind_ = Kind::kPred;
   }
+  static std::string Name(std::size_t index) {
+    return index == ~std::size_t{0} ? std::string("the object (this)")
+                                    : "argument " + std::to_string(index);
+  }
   bool Matches(const D& actual, std::size_t index, std::string* why) const {
     switch (kind_) {
       case Kind::kAny:
@@ -148,7 +152,7 @@ class ArgMatcher {
       case Kind::kPred:
         if (pred_(actual)) return true;
         if (why)
-          *why = "argument " + std::to_string(index) + " is " + PrintValue(actual) +
+          *why = Name(index) + " is " + PrintValue(actual) +
                  ", which does not satisfy " + desc_;
         return false;
       case Kind::kValue:
@@ -163,8 +167,8 @@ class ArgMatcher {
                      std::to_string(index) + ") or MatchArg(" +
                      std::to_string(index) + ", predicate)";
             else
-              *why = "argument " + std::to_string(index) + " is " +
-                     PrintValue(actual) + ", expected " + PrintValue(*value_);
+              *why = Name(index) + " is " + PrintValue(actual) + ", expected " +
+                     PrintValue(*value_);
           }
           return false;
         }
@@ -290,6 +294,7 @@ class TypedExpectation : public ExpectationBase {
   static constexpr std::size_t kSelf = M ? 1 : 0;
   static constexpr std::size_t kCount = sizeof...(P);
   static constexpr std::size_t kArity = kCount - kSelf;
+  static constexpr std::size_t kThisIndex = ~std::size_t{0};  // names `this`
   template <std::size_t I>
   using Param = std::tuple_element_t<I + kSelf, std::tuple<P...>>;
 
@@ -659,13 +664,9 @@ class TypedExpectation : public ExpectationBase {
   bool MatchImpl(const ArgsRef& a, std::string* why, std::index_sequence<Is...>) const {
     bool ok = true;
     // Stop at the first mismatch so `why` names it.
-    ((ok = ok && std::get<Is>(matchers_).Matches(std::get<Is>(a),
-                                                Is >= kSelf ? Is - kSelf : 0, why)),
+    ((ok = ok && std::get<Is>(matchers_).Matches(
+                     std::get<Is>(a), Is >= kSelf ? Is - kSelf : kThisIndex, why)),
      ...);
-    if (!ok && M && why && why->rfind("argument 0 is", 0) == 0 &&
-        std::get<0>(matchers_).Describe() != "_") {
-      // The `this` matcher failed; say so instead of "argument 0".
-    }
     return ok;
   }
   template <std::size_t... Is>

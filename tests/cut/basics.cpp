@@ -14,6 +14,11 @@ bool ReadSize(const std::string& path, int* width, int* height) {
   *height = 1;
   return true;
 }
+int Safe(int x) noexcept { return x; }
+const std::string& Name() {
+  static const std::string name = "real name";
+  return name;
+}
 }  // namespace Basics
 
 bool Inventory::Reserve(int item, const std::string& who) {

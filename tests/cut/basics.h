@@ -10,6 +10,8 @@ int Twice(int x);
 std::string Greet(const std::string& who);
 void Log(const char* message);
 bool ReadSize(const std::string& path, int* width, int* height);
+int Safe(int x) noexcept;
+const std::string& Name();
 }  // namespace Basics
 
 class Inventory {
