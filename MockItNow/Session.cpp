@@ -283,7 +283,8 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   std::string what = text ? text : "";
   if (!fn) {
     throw UsageError("MockItNow: cannot register " + (what.empty() ? "function" : what) +
-                     " at " + file + ":" + std::to_string(line) + ": " + error);
+                     " at " + file + ":" + std::to_string(line) + ": " +
+                     (error.empty() ? "the function address is null" : error));
   }
   std::string name = what;
   if (name.empty()) {

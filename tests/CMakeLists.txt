@@ -3,6 +3,8 @@
 
 # The code under test, instrumented, in its own translation units so the
 # optimiser cannot see through the functions the tests mock.
+add_compile_options(-Wall -Wextra)
+
 add_library(mockitnow_cut STATIC
   cut/basics.cpp
   cut/callers.cpp)

@@ -245,3 +245,20 @@ TEST(Misuse, ReferenceReturnIsReturnedAsRecorded) {
   RECORD { EXPECT_RETURN(Basics::Name(), mine); }
   REPLAY { EXPECT_EQ(&Basics::Name(), &mine); }
 }
+
+TEST(Misuse, SameCodeRegisteredWithAnotherSignature) {
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  auto wrong = reinterpret_cast<long (*)(long)>(
+      reinterpret_cast<void (*)()>(&Basics::Twice));
+  std::string msg = UsageMessage([&] { mocker.Register(wrong, "TwiceAsLong"); });
+  EXPECT_TRUE(Contains(msg, "names the same code as Basics::Twice(int)")) << msg;
+  EXPECT_TRUE(Contains(msg, "with a different signature")) << msg;
+}
+
+TEST(Misuse, NullFunctionPointer) {
+  MockItNow::Mocker mocker;
+  int (*none)(int) = nullptr;
+  std::string msg = UsageMessage([&] { mocker.Register(none, "none"); });
+  EXPECT_TRUE(Contains(msg, "the function address is null")) << msg;
+}

@@ -662,6 +662,8 @@ class TypedExpectation : public ExpectationBase {
 
   template <std::size_t... Is>
   bool MatchImpl(const ArgsRef& a, std::string* why, std::index_sequence<Is...>) const {
+    (void)a;
+    (void)why;
     bool ok = true;
     // Stop at the first mismatch so `why` names it.
     ((ok = ok && std::get<Is>(matchers_).Matches(
@@ -683,6 +685,8 @@ class TypedExpectation : public ExpectationBase {
   }
   template <std::size_t... Is>
   void CaptureImpl(ArgsRef& a, Session* s, std::index_sequence<Is...>) {
+    (void)a;
+    (void)s;
     (CaptureOne<Is>(std::get<Is + kSelf>(a), s), ...);
   }
   template <std::size_t I, class A>
