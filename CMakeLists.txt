@@ -15,6 +15,10 @@ if(NOT CMAKE_CXX_STANDARD)
 endif()
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+# Before any use of CMAKE_INSTALL_INCLUDEDIR / LIBDIR (the INSTALL_INTERFACE
+# include directory below would otherwise be empty).
+include(GNUInstallDirs)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MockItNowPlatform)    # sets MOCKITNOW_ABI and MOCKITNOW_PLATFORM_SOURCES
 include(MockItNowInstrument)  # mockitnow_instrument()
@@ -30,7 +34,6 @@ target_link_libraries(MockItNow PUBLIC ${CMAKE_DL_LIBS})
 target_link_options(MockItNow INTERFACE "LINKER:-z,now")
 set_target_properties(MockItNow PROPERTIES EXPORT_NAME MockItNow)
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS MockItNow EXPORT MockItNowTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
