@@ -8,7 +8,7 @@
 #include "clock.h"
 #include "session.h"
 
-TEST(Session, ExpiresAfterTheIdleTimeout) {
+TEST(SessionExpiry, ExpiresAfterTheIdleTimeout) {
   MockItNow::Mocker mocker;
   long long now = 1'000'000;
   // Every call to Clock::NowMs() returns the test's `now`.
@@ -21,7 +21,7 @@ TEST(Session, ExpiresAfterTheIdleTimeout) {
   EXPECT_TRUE(session.Expired());
 }
 
-TEST(Session, ActivityRestartsTheTimeout) {
+TEST(SessionExpiry, ActivityRestartsTheTimeout) {
   MockItNow::Mocker mocker;
   long long now = 0;
   auto clock = REGISTER(Clock::NowMs).DefaultInvoke([&] { return now; });
@@ -34,14 +34,14 @@ TEST(Session, ActivityRestartsTheTimeout) {
   EXPECT_EQ(clock.CallCount(), 3u);  // constructor, Touch, Expired
 }
 
-TEST(Session, AFrozenClockNeverExpires) {
+TEST(SessionExpiry, AFrozenClockNeverExpires) {
   MockItNow::Mocker mocker;
   REGISTER(Clock::NowMs).DefaultReturn(42LL);
   Session session(1);
   EXPECT_FALSE(session.Expired());
 }
 
-TEST(Session, DirectExpectations) {
+TEST(SessionExpiry, DirectExpectations) {
   MockItNow::Mocker mocker;
   // Each expectation takes one call (the default is Times(1)), in the order
   // they were made here; one left unused fails the test at the end.
