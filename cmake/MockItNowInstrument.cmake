@@ -1,13 +1,21 @@
 # mockitnow_instrument(<target> [PATCHABLE]): build <target>'s own sources
 # with the hook MockItNow needs at the entry of every function.
 #
+# Default: -pg -mfentry, every function starts with `call __fentry__` (about
+# one extra call and a byte test per call while nothing is mocked).
+# PATCHABLE: -fpatchable-function-entry=5, every function starts with a
+# 5-byte NOP pad (gcc: five 1-byte NOPs, clang: one 5-byte NOP) that costs
+# next to nothing; registering a function patches its pad into a call to the
+# hook and the end of the Mocker restores the NOPs (docs/performance.md has
+# the threading rule).
+#
 # The flags are compile-only on purpose: linking with -pg would pull in
 # gcrt1.o and write gmon.out. Link-time optimisation is switched off for the
 # target because it lets callers see through the functions a test mocks.
 include_guard(GLOBAL)
 
 function(mockitnow_instrument target)
-  cmake_parse_arguments(PARSE_ARGV 1 MIN "" "" "")
+  cmake_parse_arguments(PARSE_ARGV 1 MIN "PATCHABLE" "" "")
   if(NOT TARGET ${target})
     message(FATAL_ERROR "mockitnow_instrument: ${target} is not a target")
   endif()
@@ -20,14 +28,18 @@ function(mockitnow_instrument target)
     message(FATAL_ERROR "mockitnow_instrument: ${CMAKE_CXX_COMPILER_ID} is not supported "
                         "(GCC or Clang with -pg -mfentry are)")
   endif()
-  set(_flags -pg -mfentry)
+  if(MIN_PATCHABLE)
+    set(_flags -fpatchable-function-entry=5)
+  else()
+    set(_flags -pg -mfentry)
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # Identical code folding would make two functions one, so mocking one
     # would mock both.
     list(APPEND _flags -fno-ipa-icf)
   endif()
   list(APPEND _flags -fno-lto)
-  if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT MIN_PATCHABLE)
     # gcc: "-mfentry isn't supported for 32-bit in combination with -fpic".
     list(APPEND _flags -fno-pie -fno-pic)
     set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE OFF)
