@@ -234,6 +234,8 @@ Session::Session(const char* file, int line) {
 }
 
 Session::~Session() {
+  for (auto& reg : regs_)
+    if (reg->pad) DisarmPad(reg->pad);  // the NOPs are back
   if (!regs_.empty()) {
     --g_active_sessions;
     UpdateActive();
@@ -318,7 +320,14 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
     }
     return existing;
   }
+  std::string pad_error;
+  if (info.pad && !ArmPad(info, &pad_error)) {
+    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
+                     std::to_string(line) + "): its patchable entry at " +
+                     PrintPointer(info.pad) + " could not be patched: " + pad_error);
+  }
   auto reg = std::make_unique<Registration>();
+  reg->pad = info.pad;
   reg->fn = fn;
   reg->entry = info.entry;
   reg->site = info.site;

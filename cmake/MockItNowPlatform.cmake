@@ -17,6 +17,7 @@ endif()
 
 set(MOCKITNOW_PLATFORM_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/../platform/x86/decode-x86.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/../platform/x86/patch-x86.cpp
   ${CMAKE_CURRENT_LIST_DIR}/../platform/${MOCKITNOW_ABI}/fentry-${MOCKITNOW_ABI}.S
   ${CMAKE_CURRENT_LIST_DIR}/../platform/${MOCKITNOW_ABI}/platform-${MOCKITNOW_ABI}.cpp)
 message(STATUS "MockItNow: port ${MOCKITNOW_ABI}")

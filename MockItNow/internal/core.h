@@ -48,6 +48,7 @@ struct Registration {
   const void* fn = nullptr;            // what the user passed
   const unsigned char* entry = nullptr;
   const unsigned char* site = nullptr; // after the hook call: key and body
+  const unsigned char* pad = nullptr;  // patchable pad armed for this one
   void* target = nullptr;              // the typed trampoline
   std::string name;                    // "Inventory::Reserve(int, std::string const&)"
   const std::type_info* signature = nullptr;

@@ -13,7 +13,11 @@
 //   2. `PlatformInit()`: choose the vector save width once (CPUID/XGETBV).
 //   3. `DecodeEntry()`: from a function's address find the hook call at its
 //      entry and the address right after it (the "site" the thunk sees as its
-//      return address and the place call-through jumps to).
+//      return address and the place call-through jumps to). A patchable NOP
+//      pad (-fpatchable-function-entry=5) counts as a hook call once patched:
+//      `pad` is set and `ArmPad()` turns it into `call __fentry__`.
+//   4. `ArmPad()` / `DisarmPad()`: patch a pad into the hook call and back
+//      (reference-counted; the NOPs return when the last user disarms).
 // Everything else (matching, actions, reporting) is shared C++.
 #ifndef MOCKITNOW_INTERNAL_PLATFORM_H_
 #define MOCKITNOW_INTERNAL_PLATFORM_H_
@@ -41,11 +45,22 @@ namespace internal {
 struct EntryInfo {
   const unsigned char* entry = nullptr;  // the function (after PLT following)
   const unsigned char* site = nullptr;   // first instruction after the hook call
+  // Non-null: the hook "call" is a patchable pad (NOPs until ArmPad) at pad;
+  // site == pad + 5 either way, so the thunk sees the same return address.
+  const unsigned char* pad = nullptr;
   std::string error;                     // non-empty: cannot be mocked, and why
 };
 
 // Implemented by platform/<cpu>: decode the prologue at `fn`.
 EntryInfo DecodeEntry(const void* fn);
+
+// Implemented by platform/<cpu>: patch `info.pad` into a call to the hook
+// (nothing to do if another registration already did). False: `error` says why.
+bool ArmPad(const EntryInfo& info, std::string* error);
+// Undo one ArmPad(); the last one writes the original NOPs back.
+void DisarmPad(const unsigned char* pad);
+// True if `pad` is currently patched by ArmPad().
+bool IsArmedPad(const unsigned char* pad);
 
 // Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
 void PlatformInit();

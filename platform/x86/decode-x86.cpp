@@ -7,6 +7,10 @@
 //   [endbr64|endbr32] e8 rel32        direct call (clang, gcc -fno-pie, i386)
 //   [endbr64]         ff 15 disp32    call through the GOT (gcc PIE)
 //   [endbr64]         67 e8 rel32     GOT call relaxed by the linker
+//   [endbr64]         90 90 90 90 90  patchable pad, gcc  } -fpatchable-
+//   [endbr64]         0f 1f 44 00 xx  patchable pad, clang} function-entry=5
+// (a pad patched by ArmPad is an e8 rel32 to the hook or to a nearby jump
+// to it; either way site = pad + 5).
 // A function address taken from a non-PIE executable may be a PLT stub
 // (ff 25 / f2 ff 25 / endbr64 + bnd jmp); it is followed through its GOT slot.
 #include <cstdio>
@@ -93,7 +97,20 @@ EntryInfo DecodeEntry(const void* fn) {
   const Byte* q = SkipEndbr(entry);
   const Byte* target = nullptr;
   const Byte* site = nullptr;
-  if (q[0] == 0xe8) {
+  if (q[0] == 0xe8 && IsArmedPad(q)) {
+    // Our own patch: it may call the hook through a nearby trampoline.
+    info.entry = entry;
+    info.site = q + 5;
+    info.pad = q;
+    return info;
+  } else if ((q[0] == 0x90 && q[1] == 0x90 && q[2] == 0x90 && q[3] == 0x90 &&
+              q[4] == 0x90) ||
+             (q[0] == 0x0f && q[1] == 0x1f && q[2] == 0x44 && q[3] == 0x00)) {
+    info.entry = entry;
+    info.site = q + 5;
+    info.pad = q;
+    return info;
+  } else if (q[0] == 0xe8) {
     site = q + 5;
     target = site + Rel32(q + 1);
   } else if (q[0] == 0x67 && q[1] == 0xe8) {
@@ -111,7 +128,8 @@ EntryInfo DecodeEntry(const void* fn) {
     info.error = "its entry at " + Hex(entry) + " has no hook call (first bytes: " +
                  FirstBytes(entry) +
                  "); compile the code under test with -pg -mfentry "
-                 "(CMake: mockitnow_instrument(<target>)) and define the "
+                 "or -fpatchable-function-entry=5 "
+                 "(CMake: mockitnow_instrument(<target> [PATCHABLE])) and define the "
                  "function outside the test's translation unit";
     return info;
   }

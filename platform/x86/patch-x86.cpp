@@ -1,0 +1,224 @@
+// Patchable entries: turns a -fpatchable-function-entry=5 NOP pad into
+// `call __fentry__` while a function is registered, and back afterwards.
+//
+// The pad is 5 bytes at the function's entry (after endbr64 if CET is on):
+// gcc emits five 1-byte NOPs, clang one 5-byte NOP (0f 1f 44 00 xx). The
+// patch is `e8 rel32` to the hook, or, when the hook is beyond +-2 GiB (code
+// under test in a shared library mapped far away), to a 14-byte
+// `jmp *0(%rip); .quad __fentry__` stub mapped within reach. Both leave the
+// thunk's return address at pad + 5, the same `site` -pg -mfentry gives.
+//
+// Threads (the rule, also in docs/performance.md):
+//  - The 5 bytes are written with ONE atomic store: an aligned 8-byte store
+//    when they do not cross an 8-byte boundary, else an aligned 16-byte
+//    lock cmpxchg16b when they do not cross a 16-byte boundary. A thread
+//    that fetches the pad sees either all old or all new bytes.
+//  - That makes patching safe against other threads for clang's pad (one
+//    instruction: a thread is before it or past it). gcc's pad is five
+//    instructions: a thread stopped between two of its NOPs would resume in
+//    the middle of the new call. So register (and end the Mocker) while no
+//    other thread can be running a gcc-padded function being registered;
+//    that is the same rule InterceptAllThreads() already states.
+//  - A pad crossing a 16-byte boundary (only possible for unaligned -O0
+//    gcc code) is written with a plain copy: the same rule applies.
+//  - Page protection: the page is made writable for the store and set back
+//    to read+execute at once. It stays executable while writable (RWX for
+//    the few instructions of the store) because other threads, and in a
+//    static executable the patcher itself, may be running code on the same
+//    page; if the system refuses W+X (SELinux execmem, PaX), the store is
+//    done with RW and then RX (strict W^X), and then no other thread may run
+//    code on that page meanwhile.
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "MockItNow/internal/platform.h"
+
+namespace MockItNow {
+namespace internal {
+namespace {
+
+using Byte = unsigned char;
+constexpr bool k64 = sizeof(void*) == 8;
+
+struct Patch {
+  unsigned refs = 0;
+  Byte original[5];
+};
+
+std::mutex& Mutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<const Byte*, Patch>& Patches() {
+  static auto* p = new std::map<const Byte*, Patch>;  // never destroyed
+  return *p;
+}
+std::vector<const Byte*>& Stubs() {
+  static auto* s = new std::vector<const Byte*>;
+  return *s;
+}
+
+std::uintptr_t PageSize() {
+  static const std::uintptr_t size = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  return size;
+}
+
+bool Protect(std::uintptr_t lo, std::uintptr_t hi, int prot) {
+  const std::uintptr_t ps = PageSize();
+  lo &= ~(ps - 1);
+  hi = (hi + ps - 1) & ~(ps - 1);
+  return mprotect(reinterpret_cast<void*>(lo), hi - lo, prot) == 0;
+}
+
+bool Reachable(const Byte* from_site, const Byte* to) {
+  const std::intptr_t d = reinterpret_cast<std::intptr_t>(to) -
+                          reinterpret_cast<std::intptr_t>(from_site);
+  return d >= INT32_MIN && d <= INT32_MAX;
+}
+
+// A `jmp *0(%rip); .quad hook` stub within +-2 GiB of `site`.
+const Byte* NearStub(const Byte* site, const Byte* hook, std::string* error) {
+  for (const Byte* s : Stubs())
+    if (Reachable(site, s)) return s;
+  if (!k64) {
+    *error = "the hook is out of reach of a rel32 call";
+    return nullptr;
+  }
+  const std::uintptr_t ps = PageSize();
+  const std::uintptr_t base = reinterpret_cast<std::uintptr_t>(site) & ~(ps - 1);
+  const std::uintptr_t step = std::uintptr_t{64} << 20;  // 64 MiB
+  for (int i = 1; i < 30; ++i) {
+    for (int sign = -1; sign <= 1; sign += 2) {
+      const std::uintptr_t off = step * static_cast<std::uintptr_t>(i);
+      if (sign < 0 && base < off) continue;
+      std::uintptr_t want = sign < 0 ? base - off : base + off;
+      void* p = mmap(reinterpret_cast<void*>(want), ps, PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE, -1, 0);
+      if (p == MAP_FAILED) continue;
+      auto* b = static_cast<Byte*>(p);
+      if (!Reachable(site, b)) {
+        munmap(p, ps);
+        continue;
+      }
+      const Byte jmp[6] = {0xff, 0x25, 0, 0, 0, 0};  // jmp *0(%rip)
+      std::memcpy(b, jmp, sizeof jmp);
+      std::memcpy(b + 6, &hook, sizeof hook);
+      mprotect(p, ps, PROT_READ | PROT_EXEC);
+      Stubs().push_back(b);
+      return b;
+    }
+  }
+  *error = "no page for a jump to the hook could be mapped within 2 GiB of it";
+  return nullptr;
+}
+
+void CompareExchange16(std::uint64_t* p, std::uint64_t lo, std::uint64_t hi) {
+#if defined(__x86_64__)
+  std::uint64_t old_lo = p[0], old_hi = p[1];
+  for (;;) {
+    unsigned char ok;
+    __asm__ __volatile__("lock cmpxchg16b %1\n\tsete %0"
+                         : "=q"(ok), "+m"(*p), "+a"(old_lo), "+d"(old_hi)
+                         : "b"(lo), "c"(hi)
+                         : "memory", "cc");
+    if (ok) return;  // code bytes do not change under us: one round
+  }
+#else
+  (void)p;
+  (void)lo;
+  (void)hi;
+#endif
+}
+
+// Writes 5 bytes at `at` in one atomic store where the layout allows it.
+bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
+  const auto a = reinterpret_cast<std::uintptr_t>(at);
+  const std::uintptr_t lo = a & ~std::uintptr_t{15}, hi = a + 5;
+  const int rwx = PROT_READ | PROT_WRITE | PROT_EXEC;
+  bool strict = false;
+  if (!Protect(lo, hi, rwx)) {
+    if (!Protect(lo, hi, PROT_READ | PROT_WRITE)) {
+      *error = std::string("mprotect of its code page failed: ") + std::strerror(errno);
+      return false;
+    }
+    strict = true;
+  }
+  if ((a & 7) + 5 <= 8) {
+    auto* word = reinterpret_cast<std::uint64_t*>(a & ~std::uintptr_t{7});
+    std::uint64_t v = __atomic_load_n(word, __ATOMIC_RELAXED);
+    std::memcpy(reinterpret_cast<Byte*>(&v) + (a & 7), bytes, 5);
+    __atomic_store_n(word, v, __ATOMIC_SEQ_CST);
+  } else if (k64 && (a & 15) + 5 <= 16) {
+    auto* pair = reinterpret_cast<std::uint64_t*>(lo);
+    std::uint64_t v[2];
+    std::memcpy(v, pair, sizeof v);
+    std::memcpy(reinterpret_cast<Byte*>(v) + (a & 15), bytes, 5);
+    CompareExchange16(pair, v[0], v[1]);
+  } else {
+    std::memcpy(const_cast<Byte*>(at), bytes, 5);  // see the rule above
+  }
+  (void)strict;
+  if (!Protect(lo, hi, PROT_READ | PROT_EXEC)) {
+    *error = std::string("mprotect back to read+execute failed: ") + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ArmPad(const EntryInfo& info, std::string* error) {
+  std::lock_guard<std::mutex> lock(Mutex());
+  auto& patches = Patches();
+  auto it = patches.find(info.pad);
+  if (it != patches.end()) {
+    ++it->second.refs;
+    return true;
+  }
+  const Byte* pad = info.pad;
+  const Byte* site = pad + 5;
+  const Byte* hook = reinterpret_cast<const Byte*>(&__fentry__);
+  const Byte* target = hook;
+  static const bool force_stub = std::getenv("MOCKITNOW_FORCE_PAD_STUB") != nullptr;
+  if (force_stub || !Reachable(site, hook)) {
+    target = NearStub(site, hook, error);
+    if (!target) return false;
+  }
+  Patch p;
+  std::memcpy(p.original, pad, 5);
+  Byte call[5] = {0xe8};
+  const auto rel = static_cast<std::int32_t>(reinterpret_cast<std::intptr_t>(target) -
+                                             reinterpret_cast<std::intptr_t>(site));
+  std::memcpy(call + 1, &rel, 4);
+  if (!Write5(pad, call, error)) return false;
+  p.refs = 1;
+  patches.emplace(pad, p);
+  return true;
+}
+
+void DisarmPad(const unsigned char* pad) {
+  std::lock_guard<std::mutex> lock(Mutex());
+  auto& patches = Patches();
+  auto it = patches.find(pad);
+  if (it == patches.end() || --it->second.refs > 0) return;
+  std::string error;
+  Write5(pad, it->second.original, &error);  // failing here leaves a harmless call
+  patches.erase(it);
+}
+
+bool IsArmedPad(const unsigned char* pad) {
+  std::lock_guard<std::mutex> lock(Mutex());
+  return Patches().count(pad) != 0;
+}
+
+}  // namespace internal
+}  // namespace MockItNow
