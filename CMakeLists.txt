@@ -9,6 +9,8 @@ else()
 endif()
 option(MOCKITNOW_BUILD_TESTS "Build MockItNow's tests" ${MOCKITNOW_TOP_LEVEL})
 option(MOCKITNOW_BUILD_EXAMPLES "Build MockItNow's examples" ${MOCKITNOW_TOP_LEVEL})
+option(MOCKITNOW_PATCHABLE_TESTS
+  "Instrument the tests' code under test with mockitnow_instrument(PATCHABLE)" OFF)
 
 if(NOT CMAKE_CXX_STANDARD)
   set(CMAKE_CXX_STANDARD 17)

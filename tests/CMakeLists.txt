@@ -9,7 +9,11 @@ add_library(mockitnow_cut STATIC
   cut/basics.cpp
   cut/callers.cpp)
 target_include_directories(mockitnow_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-mockitnow_instrument(mockitnow_cut)
+if(MOCKITNOW_PATCHABLE_TESTS)
+  mockitnow_instrument(mockitnow_cut PATCHABLE)  # NOP pads patched on registration
+else()
+  mockitnow_instrument(mockitnow_cut)
+endif()
 
 # Built WITHOUT instrumentation: registering these must fail clearly.
 add_library(mockitnow_cut_plain STATIC cut/plain.cpp)
