@@ -1,0 +1,63 @@
+# MockItNow's benchmark suite: its own CMake project, never part of the unit
+# tests. Build and run it with bench/run (Release, -O2).
+#
+# The function every micro-benchmark calls, `int Subject_<variant>(int)`,
+# lives in src/subject.cpp, compiled once per variant into its own library:
+#   plain      no instrumentation                        (BM_Plain, BM_Virtual)
+#   idle       -pg -mfentry                              (BM_Idle, BM_ActiveUnmocked)
+#   patch      -fpatchable-function-entry=5 (PATCHABLE)  (BM_IdlePatchable)
+#   mocked     -pg -mfentry                              (BM_MockedReturn, BM_Replay*, BM_Spy)
+# The workload (src/workload.cpp) is compiled four times the same way, plus
+# -finstrument-functions with empty hooks (src/cyg_hooks.cpp, uninstrumented).
+cmake_minimum_required(VERSION 3.20)
+project(MockItNowBench LANGUAGES C CXX ASM)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+set(MOCKITNOW_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+set(MOCKITNOW_BUILD_EXAMPLES OFF CACHE BOOL "" FORCE)
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_BINARY_DIR}/MockItNow)
+
+find_package(benchmark REQUIRED)
+find_package(GTest REQUIRED)
+if(NOT TARGET GTest::gmock AND TARGET GTest::GMock)
+  add_library(GTest::gmock ALIAS GTest::GMock)
+endif()
+
+set(_src ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+function(bench_variant name mode)
+  add_library(bench_${name} STATIC ${_src}/subject.cpp ${_src}/workload.cpp)
+  target_compile_definitions(bench_${name} PRIVATE BENCH_VARIANT=${name})
+  target_include_directories(bench_${name} PRIVATE ${_src})
+  if(mode STREQUAL "FENTRY")
+    mockitnow_instrument(bench_${name})
+  elseif(mode STREQUAL "PATCHABLE")
+    mockitnow_instrument(bench_${name} PATCHABLE)
+  elseif(mode STREQUAL "CYG")
+    target_compile_options(bench_${name} PRIVATE -finstrument-functions)
+  endif()
+endfunction()
+bench_variant(plain NONE)
+bench_variant(idle FENTRY)
+bench_variant(patch PATCHABLE)
+bench_variant(mocked FENTRY)
+bench_variant(cyg CYG)
+
+# 1000 instrumented functions for BM_ActiveUnmocked.
+add_library(bench_many STATIC ${_src}/many.cpp)
+mockitnow_instrument(bench_many)
+
+# Uninstrumented helpers: virtual-call targets, the empty cyg hooks.
+add_library(bench_plain_helpers STATIC ${_src}/virtual.cpp ${_src}/cyg_hooks.cpp)
+target_include_directories(bench_plain_helpers PRIVATE ${_src})
+
+add_executable(mockitnow_bench ${_src}/bench_main.cpp)
+target_include_directories(mockitnow_bench PRIVATE ${_src})
+target_link_libraries(mockitnow_bench PRIVATE
+  bench_plain bench_idle bench_patch bench_mocked bench_cyg bench_many bench_plain_helpers
+  MockItNow::MockItNow GTest::gmock benchmark::benchmark)

@@ -1,0 +1,183 @@
+// MockItNow's benchmarks (Google Benchmark). Names are fixed: bench/report.py
+// and docs/performance.md refer to them. Every subject is an out-of-line
+// function in another translation unit, and every result goes through
+// benchmark::DoNotOptimize, so nothing folds away.
+#include <benchmark/benchmark.h>
+#include <gmock/gmock.h>
+
+#include <time.h>
+
+#include <vector>
+
+#include "MockItNow/MockItNow.h"
+#include "bench.h"
+
+namespace {
+
+constexpr int kReplayCalls = 10000;  // calls per record/replay cycle
+constexpr int kCycleIterations = 20; // cycles timed per repetition
+
+// Thread CPU time: the machine is shared, so wall time includes other
+// people's work; the manual-time benchmarks report this instead.
+double ThreadSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// ---- the cost of one call, plain vs. instrumented ---------------------------
+
+void BM_Plain(benchmark::State& state) {
+  int x = 1;
+  for (auto _ : state) {
+    x = Subject_plain(x);
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_Plain);
+
+void BM_Idle(benchmark::State& state) {  // -pg -mfentry, no Mocker alive
+  int x = 1;
+  for (auto _ : state) {
+    x = Subject_idle(x);
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_Idle);
+
+void BM_IdlePatchable(benchmark::State& state) {  // NOP pad, nothing registered
+  int x = 1;
+  for (auto _ : state) {
+    x = Subject_patch(x);
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_IdlePatchable);
+
+void BM_ActiveUnmocked(benchmark::State& state) {
+  MockItNow::Mocker mocker;
+  for (int i = 0; i < kManyCount; ++i) mocker.Register(kMany[i], "Many");
+  int x = 1;
+  for (auto _ : state) {
+    x = Subject_idle(x);  // instrumented, not registered: slow path, lookup miss
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_ActiveUnmocked);
+
+// ---- mocked calls -------------------------------------------------------------
+
+void BM_MockedReturn(benchmark::State& state) {
+  MockItNow::Mocker mocker;
+  mocker.Register(&Subject_mocked, "Subject_mocked").DefaultReturn(42);
+  int x = 1;
+  for (auto _ : state) {
+    x = Subject_mocked(x);
+    benchmark::DoNotOptimize(x);
+  }
+  if (x != 42) state.SkipWithError("the mock did not return 42");
+}
+BENCHMARK(BM_MockedReturn);
+
+// REPLAY of kReplayCalls recorded calls; manual time = replay only, per call.
+void Replay(benchmark::State& state, bool ignore_args) {
+  for (auto _ : state) {
+    MockItNow::Mocker mocker;
+    mocker.Register(&Subject_mocked, "Subject_mocked");
+    MOCKITNOW_RECORD {
+      for (int i = 0; i < kReplayCalls; ++i) {
+        Subject_mocked(i);
+        if (ignore_args) MOCKITNOW_LAST_CALL().IgnoreArgs();
+      }
+    }
+    const double t0 = ThreadSeconds();
+    MOCKITNOW_REPLAY {  // its end verifies the whole recording
+      for (int i = 0; i < kReplayCalls; ++i) {
+        int r = Subject_mocked(ignore_args ? -i : i);
+        benchmark::DoNotOptimize(r);
+      }
+    }
+    const double t1 = ThreadSeconds();
+    state.SetIterationTime((t1 - t0) / kReplayCalls);
+    if (mocker.session().failures) state.SkipWithError("replay reported failures");
+  }
+}
+void BM_ReplayStrict(benchmark::State& state) { Replay(state, false); }
+void BM_ReplayIgnoreArgs(benchmark::State& state) { Replay(state, true); }
+BENCHMARK(BM_ReplayStrict)->UseManualTime()->Iterations(kCycleIterations);
+BENCHMARK(BM_ReplayIgnoreArgs)->UseManualTime()->Iterations(kCycleIterations);
+
+// Call-through with argument capture, per call (a fresh spy every cycle).
+void BM_Spy(benchmark::State& state) {
+  for (auto _ : state) {
+    MockItNow::Mocker mocker;
+    auto spy = mocker.MakeSpy(&Spied_mocked, "Spied_mocked");
+    int x = 1;
+    const double t0 = ThreadSeconds();
+    for (int i = 0; i < kReplayCalls; ++i) {
+      x = Spied_mocked(i, x);
+      benchmark::DoNotOptimize(x);
+    }
+    const double t1 = ThreadSeconds();
+    state.SetIterationTime((t1 - t0) / kReplayCalls);
+    if (spy.CallCount() != static_cast<std::size_t>(kReplayCalls))
+      state.SkipWithError("the spy missed calls");
+  }
+}
+BENCHMARK(BM_Spy)->UseManualTime()->Iterations(kCycleIterations);
+
+// ---- the references -------------------------------------------------------------
+
+struct Service {
+  virtual ~Service() = default;
+  virtual int Compute(int x) = 0;
+};
+struct MockService : Service {
+  MOCK_METHOD(int, Compute, (int), (override));
+};
+
+void BM_GMock(benchmark::State& state) {  // the Google Mock equivalent of MockedReturn
+  MockService mock;
+  EXPECT_CALL(mock, Compute(testing::_)).WillRepeatedly(testing::Return(42));
+  Service* service = &mock;
+  benchmark::DoNotOptimize(service);
+  int x = 1;
+  for (auto _ : state) {
+    x = service->Compute(x);
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_GMock);
+
+void BM_Virtual(benchmark::State& state) {
+  Shape* shape = MakeShape();
+  benchmark::DoNotOptimize(shape);
+  int x = 1;
+  for (auto _ : state) {
+    x = shape->Area(x);
+    benchmark::DoNotOptimize(x);
+  }
+  delete shape;
+}
+BENCHMARK(BM_Virtual);
+
+// ---- an abstraction-heavy workload, four builds of the same source ----------------
+
+void BM_Workload(benchmark::State& state, double (*run)(const double*, std::size_t)) {
+  std::vector<double> data(1000);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<double>(i % 17);
+  benchmark::DoNotOptimize(data.data());
+  for (auto _ : state) {
+    double r = run(data.data(), data.size());
+    benchmark::DoNotOptimize(r);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK_CAPTURE(BM_Workload, plain, &Workload_plain);
+BENCHMARK_CAPTURE(BM_Workload, idle, &Workload_idle);
+BENCHMARK_CAPTURE(BM_Workload, patchable, &Workload_patch);
+BENCHMARK_CAPTURE(BM_Workload, cyg, &Workload_cyg);
+
+}  // namespace
+
+BENCHMARK_MAIN();
