@@ -28,6 +28,7 @@ set(MOCKITNOW_TESTS
   messages
   misuse
   gtest_order
+  patchable
 )
 foreach(t IN LISTS MOCKITNOW_TESTS)
   set(_srcs test_${t}.cpp)

@@ -1,0 +1,77 @@
+// Patchable entries (mockitnow_instrument(<target> PATCHABLE)): the NOP pad
+// becomes a call to the hook while a function is registered and is restored
+// when the Mocker ends. Meaningful only with MOCKITNOW_PATCHABLE_TESTS=ON;
+// skipped otherwise.
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+
+#include "cut/basics.h"
+#include "test_support.h"
+
+extern "C" void __fentry__();
+
+namespace {
+
+const unsigned char* Pad(const void* fn) {
+  auto* p = static_cast<const unsigned char*>(fn);
+  if (p[0] == 0xf3 && p[1] == 0x0f && p[2] == 0x1e && p[3] == 0xfa) p += 4;  // endbr64
+  return p;
+}
+
+bool IsNopPad(const unsigned char* p) {
+  static const unsigned char gcc[5] = {0x90, 0x90, 0x90, 0x90, 0x90};
+  return std::memcmp(p, gcc, 5) == 0 ||
+         (p[0] == 0x0f && p[1] == 0x1f && p[2] == 0x44 && p[3] == 0x00);
+}
+
+}  // namespace
+
+TEST(Patchable, PadIsPatchedWhileRegisteredAndRestoredAfter) {
+  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Twice));
+  if (!IsNopPad(pad)) GTEST_SKIP() << "code under test is not built PATCHABLE";
+  unsigned char before[5];
+  std::memcpy(before, pad, 5);
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Twice).DefaultReturn(7);
+    EXPECT_EQ(pad[0], 0xe8) << "the pad should be a call while registered";
+    std::int32_t rel;
+    std::memcpy(&rel, pad + 1, 4);
+    const unsigned char* target = pad + 5 + rel;
+    // The hook itself, or (MOCKITNOW_FORCE_PAD_STUB / hook beyond 2 GiB) a
+    // stub jumping to it: ff 25 00 00 00 00 <address>.
+    if (target != reinterpret_cast<const unsigned char*>(&__fentry__)) {
+      const void* to;
+      std::memcpy(&to, target + 6, sizeof to);
+      EXPECT_EQ(target[0], 0xff);
+      EXPECT_EQ(target[1], 0x25);
+      EXPECT_EQ(to, reinterpret_cast<const void*>(&__fentry__));
+      std::printf("pad calls a stub at %p jumping to __fentry__\n",
+                  static_cast<const void*>(target));
+    }
+    EXPECT_EQ(Basics::Twice(1), 7);
+  }
+  EXPECT_EQ(std::memcmp(pad, before, 5), 0) << "the original NOPs are back";
+  EXPECT_EQ(Basics::Twice(4), 8);
+}
+
+TEST(Patchable, UnregisteredFunctionsKeepTheirNops) {
+  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
+  if (!IsNopPad(pad)) GTEST_SKIP() << "code under test is not built PATCHABLE";
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  EXPECT_TRUE(IsNopPad(pad));
+  EXPECT_EQ(Basics::Add(2, 3), 5);
+  RECORD { Basics::Twice(1); }
+  REPLAY { Basics::Twice(1); }
+}
+
+TEST(Patchable, CallThroughRunsTheBodyPastThePad) {
+  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Twice));
+  if (!IsNopPad(pad)) GTEST_SKIP() << "code under test is not built PATCHABLE";
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice).DefaultCallOriginal();
+  EXPECT_EQ(Basics::Twice(21), 42);
+  EXPECT_EQ(mocker.CallCount(&Basics::Twice), 1u);
+}
