@@ -20,6 +20,7 @@
 
 extern "C" {
 __attribute__((visibility("hidden"))) unsigned char mockitnow_active = 0;
+__attribute__((visibility("hidden"))) unsigned char mockitnow_site_filter[1 << 16] = {};
 }
 
 namespace MockItNow {
@@ -87,6 +88,20 @@ std::once_flag g_platform_once;
 
 void UpdateActive() {
   mockitnow_active = g_active_sessions.load() > 0 ? 1 : 0;
+}
+
+// The thunk's pre-dispatch filter (platform.h): counts per low 16 bits of a
+// registered site; 255 is sticky so a saturated slot never reads zero early.
+std::mutex g_filter_mutex;
+void FilterAdd(const void* site) {
+  std::lock_guard<std::mutex> lock(g_filter_mutex);
+  unsigned char& slot = mockitnow_site_filter[reinterpret_cast<std::uintptr_t>(site) & 0xffff];
+  if (slot < 255) ++slot;
+}
+void FilterRemove(const void* site) {
+  std::lock_guard<std::mutex> lock(g_filter_mutex);
+  unsigned char& slot = mockitnow_site_filter[reinterpret_cast<std::uintptr_t>(site) & 0xffff];
+  if (slot > 0 && slot < 255) --slot;
 }
 
 std::size_t Hash(const void* p, std::size_t mask) {
@@ -234,8 +249,10 @@ Session::Session(const char* file, int line) {
 }
 
 Session::~Session() {
-  for (auto& reg : regs_)
+  for (auto& reg : regs_) {
+    FilterRemove(reg->site);
     if (reg->pad) DisarmPad(reg->pad);  // the NOPs are back
+  }
   if (!regs_.empty()) {
     --g_active_sessions;
     UpdateActive();
@@ -341,6 +358,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->loc = {file, line};
   Registration* raw = reg.get();
   Insert(raw);
+  FilterAdd(raw->site);
   if (regs_.empty()) {
     ++g_active_sessions;
     UpdateActive();

@@ -28,6 +28,10 @@
 extern "C" {
 // Non-zero while any Mocker has a registration: the thunk's whole fast path.
 extern unsigned char mockitnow_active;
+// While active, a thunk may skip the dispatcher when
+// mockitnow_site_filter[site & 0xffff] is zero: the number of registered
+// sites (any thread, saturating at 255) with those low 16 bits.
+extern unsigned char mockitnow_site_filter[1 << 16];
 // 0 = SSE (xmm), 1 = AVX (ymm), 2 = AVX-512 (zmm); i386 ports ignore it.
 extern unsigned char mockitnow_vector_mode;
 // Called by the thunk's slow path. `site` is the thunk's return address (the

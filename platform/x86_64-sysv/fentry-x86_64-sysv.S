@@ -26,7 +26,22 @@
 __fentry__:
         .cfi_startproc
         cmpb    $0, mockitnow_active(%rip)   /* anything registered at all?   */
-        jne     .Lslow                       /* yes: ask the dispatcher       */
+        jne     .Lfilter                     /* yes: is this site a candidate?*/
+        ret                                  /* no: straight into the body    */
+
+.Lfilter:
+        /* mockitnow_site_filter[site & 0xffff] is non-zero for the low 16
+         * bits of every registered site: most unregistered functions leave
+         * here, before any register is saved. Only r11 is free (rax is the
+         * varargs count), so rax is borrowed for the table base. */
+        pushq   %rax
+        .cfi_adjust_cfa_offset 8
+        movzwl  8(%rsp), %r11d               /* low 16 bits of the site       */
+        leaq    mockitnow_site_filter(%rip), %rax
+        cmpb    $0, (%rax,%r11)              /* a registered site may be here?*/
+        popq    %rax                         /* (pop leaves the flags alone)  */
+        .cfi_adjust_cfa_offset -8
+        jne     .Lslow                       /* maybe: ask the dispatcher     */
         ret                                  /* no: straight into the body    */
 
 .Lslow:
