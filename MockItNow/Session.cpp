@@ -416,8 +416,14 @@ ExpectationBase* Session::Select(Registration* reg, const void* args,
         if (!e->Satisfied()) break;
       }
     } else {
-      for (ExpectationBase* e : sequence_)
+      // Saturated expectations never take a call again: skip that prefix, so
+      // replaying in (roughly) recorded order stays O(1) per call.
+      while (unordered_start_ < sequence_.size() && sequence_[unordered_start_]->Saturated())
+        ++unordered_start_;
+      for (std::size_t i = unordered_start_; i < sequence_.size(); ++i) {
+        ExpectationBase* e = sequence_[i];
         if (e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr)) return take(e);
+      }
     }
     for (ExpectationBase* e : free_)
       if (e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr)) return take(e);

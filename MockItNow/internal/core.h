@@ -234,6 +234,7 @@ class Session {
   std::vector<ExpectationBase*> sequence_;  // recorded + in-order direct
   std::vector<ExpectationBase*> free_;      // unordered direct expectations
   std::size_t cursor_ = 0;
+  std::size_t unordered_start_ = 0;  // sequence_[0, this) is saturated
   ExpectationBase* last_recorded_ = nullptr;
   std::vector<std::unique_ptr<OutSlotBase>> out_slots_;
   // Open-addressing hash table, site -> registration.
