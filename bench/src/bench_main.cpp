@@ -7,10 +7,25 @@
 
 #include <time.h>
 
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
 #include <vector>
 
 #include "MockItNow/MockItNow.h"
 #include "bench.h"
+
+// Counts every operator new, so the benchmarks can show that a mocked call
+// allocates nothing in steady state (counter "allocs_per_call").
+static std::atomic<unsigned long long> g_allocations{0};
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -54,16 +69,20 @@ void BM_IdlePatchable(benchmark::State& state) {  // NOP pad, nothing registered
 }
 BENCHMARK(BM_IdlePatchable);
 
-void BM_ActiveUnmocked(benchmark::State& state) {
+void ActiveUnmocked(benchmark::State& state, int registered) {
   MockItNow::Mocker mocker;
-  for (int i = 0; i < kManyCount; ++i) mocker.Register(kMany[i], "Many");
+  for (int i = 0; i < registered; ++i) mocker.Register(kMany[i], "Many");
   int x = 1;
   for (auto _ : state) {
-    x = Subject_idle(x);  // instrumented, not registered: slow path, lookup miss
+    x = Subject_idle(x);  // instrumented, not registered
     benchmark::DoNotOptimize(x);
   }
 }
+void BM_ActiveUnmocked(benchmark::State& state) { ActiveUnmocked(state, kManyCount); }
 BENCHMARK(BM_ActiveUnmocked);
+// Extra: the same with one registration (lookup cost independent of count).
+void BM_ActiveUnmocked_1reg(benchmark::State& state) { ActiveUnmocked(state, 1); }
+BENCHMARK(BM_ActiveUnmocked_1reg);
 
 // ---- mocked calls -------------------------------------------------------------
 
@@ -71,41 +90,62 @@ void BM_MockedReturn(benchmark::State& state) {
   MockItNow::Mocker mocker;
   mocker.Register(&Subject_mocked, "Subject_mocked").DefaultReturn(42);
   int x = 1;
+  x = Subject_mocked(x);  // warm up
+  const unsigned long long a0 = g_allocations.load();
   for (auto _ : state) {
     x = Subject_mocked(x);
     benchmark::DoNotOptimize(x);
   }
+  state.counters["allocs_per_call"] =
+      static_cast<double>(g_allocations.load() - a0) / static_cast<double>(state.iterations());
   if (x != 42) state.SkipWithError("the mock did not return 42");
 }
 BENCHMARK(BM_MockedReturn);
 
 // REPLAY of kReplayCalls recorded calls; manual time = replay only, per call.
-void Replay(benchmark::State& state, bool ignore_args) {
+void Replay(benchmark::State& state, bool ignore_args, int calls = kReplayCalls,
+            bool ordered = true) {
+  unsigned long long allocs = 0;
   for (auto _ : state) {
     MockItNow::Mocker mocker;
     mocker.Register(&Subject_mocked, "Subject_mocked");
+    mocker.SetOrdered(ordered);
     MOCKITNOW_RECORD {
-      for (int i = 0; i < kReplayCalls; ++i) {
+      for (int i = 0; i < calls; ++i) {
         Subject_mocked(i);
         if (ignore_args) MOCKITNOW_LAST_CALL().IgnoreArgs();
       }
     }
+    const unsigned long long a0 = g_allocations.load();
     const double t0 = ThreadSeconds();
     MOCKITNOW_REPLAY {  // its end verifies the whole recording
-      for (int i = 0; i < kReplayCalls; ++i) {
+      for (int i = 0; i < calls; ++i) {
         int r = Subject_mocked(ignore_args ? -i : i);
         benchmark::DoNotOptimize(r);
       }
     }
     const double t1 = ThreadSeconds();
-    state.SetIterationTime((t1 - t0) / kReplayCalls);
+    allocs += g_allocations.load() - a0;
+    state.SetIterationTime((t1 - t0) / calls);
     if (mocker.session().failures) state.SkipWithError("replay reported failures");
   }
+  state.counters["allocs_per_call"] =
+      static_cast<double>(allocs) / (static_cast<double>(state.iterations()) * calls);
 }
 void BM_ReplayStrict(benchmark::State& state) { Replay(state, false); }
 void BM_ReplayIgnoreArgs(benchmark::State& state) { Replay(state, true); }
 BENCHMARK(BM_ReplayStrict)->UseManualTime()->Iterations(kCycleIterations);
 BENCHMARK(BM_ReplayIgnoreArgs)->UseManualTime()->Iterations(kCycleIterations);
+// Extra: per-call replay cost against the recording's length (linear replay
+// = a flat line), ordered (the default) and SetOrdered(false).
+void BM_ReplayScaling(benchmark::State& state) {
+  Replay(state, false, static_cast<int>(state.range(0)));
+}
+void BM_ReplayUnordered(benchmark::State& state) {
+  Replay(state, false, static_cast<int>(state.range(0)), false);
+}
+BENCHMARK(BM_ReplayScaling)->UseManualTime()->Iterations(5)->Arg(1000)->Arg(10000)->Arg(100000);
+BENCHMARK(BM_ReplayUnordered)->UseManualTime()->Iterations(5)->Arg(1000)->Arg(10000);
 
 // Call-through with argument capture, per call (a fresh spy every cycle).
 void BM_Spy(benchmark::State& state) {
@@ -148,6 +188,21 @@ void BM_GMock(benchmark::State& state) {  // the Google Mock equivalent of Mocke
   }
 }
 BENCHMARK(BM_GMock);
+
+// Extra: Google Mock's cheapest equivalent, a NiceMock with only a default
+// action (ON_CALL): no expectation to match, the fast path of gmock.
+void BM_GMockNiceOnCall(benchmark::State& state) {
+  testing::NiceMock<MockService> mock;
+  ON_CALL(mock, Compute(testing::_)).WillByDefault(testing::Return(42));
+  Service* service = &mock;
+  benchmark::DoNotOptimize(service);
+  int x = 1;
+  for (auto _ : state) {
+    x = service->Compute(x);
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_GMockNiceOnCall);
 
 void BM_Virtual(benchmark::State& state) {
   Shape* shape = MakeShape();
