@@ -80,7 +80,6 @@ Reporter* GetReporter() {
 namespace internal {
 
 namespace {
-thread_local ThreadState t_state;
 
 std::atomic<int> g_active_sessions{0};
 std::atomic<Session*> g_all_threads_session{nullptr};
@@ -115,7 +114,6 @@ std::string Loc(const SourceLoc& l) { return l.file + ":" + std::to_string(l.lin
 
 }  // namespace
 
-ThreadState& TS() { return t_state; }
 
 void SetAllThreadsSession(Session* s, bool on) {
   if (on) {
@@ -133,7 +131,7 @@ void SetAllThreadsSession(Session* s, bool on) {
 extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site,
                                                                           void*) {
   using namespace MockItNow::internal;
-  ThreadState& ts = t_state;
+  ThreadState& ts = TS();
   if (ts.guard) return nullptr;
   Session* s = ts.session;
   if (!s) {

@@ -135,7 +135,12 @@ struct ThreadState {
   RecordScopeState* record_scope = nullptr;
   void* mocker = nullptr;           // the Mocker owning `session`
 };
-ThreadState& TS();
+// Inline so trampolines reach it without a call: constant-initialised and
+// trivially destructible, so no guard and no TLS wrapper function.
+inline ThreadState& TS() {
+  static thread_local ThreadState state;
+  return state;
+}
 
 // Keeps MockItNow's own code (and whatever instrumented inline code it
 // reaches) from being intercepted.
