@@ -2,9 +2,11 @@
 // becomes a call to the hook while a function is registered and is restored
 // when the Mocker ends. Meaningful only with MOCKITNOW_PATCHABLE_TESTS=ON;
 // skipped otherwise.
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <thread>
 
 #include "cut/basics.h"
 #include "test_support.h"
@@ -74,4 +76,30 @@ TEST(Patchable, CallThroughRunsTheBodyPastThePad) {
   REGISTER(Basics::Twice).DefaultCallOriginal();
   EXPECT_EQ(Basics::Twice(21), 42);
   EXPECT_EQ(mocker.CallCount(&Basics::Twice), 1u);
+}
+
+// clang's pad is one instruction, patched with one atomic store: another
+// thread may run the function while it is patched and restored. (gcc's five
+// 1-byte NOPs are not safe for this; see docs/performance.md.)
+TEST(Patchable, SingleNopPadCanBePatchedWhileAnotherThreadRunsIt) {
+  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
+  if (!IsNopPad(pad) || pad[0] != 0x0f) GTEST_SKIP() << "needs clang's 5-byte NOP pad";
+  std::atomic<bool> stop{false};
+  std::atomic<long> wrong{0}, calls{0};
+  std::thread other([&] {
+    while (!stop.load(std::memory_order_relaxed)) {
+      if (Basics::Add(2, 3) != 5) ++wrong;  // this thread has no Mocker: real body
+      ++calls;
+    }
+  });
+  while (calls.load() == 0) std::this_thread::yield();
+  for (int round = 0; round < 300; ++round) {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add).DefaultReturn(-1);
+    EXPECT_EQ(Basics::Add(2, 3), -1);
+  }
+  stop = true;
+  other.join();
+  EXPECT_EQ(wrong.load(), 0);
+  EXPECT_GT(calls.load(), 0);
 }
