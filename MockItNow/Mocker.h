@@ -196,7 +196,9 @@ class Spy {
     const auto& stored = std::get<I + E::kSelf>(e_->captured().at(call));
     static_assert(!std::is_same_v<std::decay_t<decltype(stored)>, std::monostate>,
                   "MockItNow: this argument type cannot be copied, so spies do not keep it");
-    if (!stored) throw UsageError("MockItNow: spy argument was not captured");
+    if (!stored) throw UsageError(
+          "MockItNow: spy argument was not captured (the instrument-functions "
+          "backend cannot read arguments on x86-64; use MOCKITNOW_BACKEND=fentry)");
     return *stored;
   }
   // The object a member function was called on.

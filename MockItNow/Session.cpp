@@ -303,6 +303,11 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
     throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
                      std::to_string(line) + "): " + info.error);
   }
+  std::string refused = RefuseSignature(sig);
+  if (!refused.empty()) {
+    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
+                     std::to_string(line) + "): " + refused);
+  }
   if (Registration* existing = Lookup(info.site)) {
     if (*existing->signature != *sig.signature) {
       throw UsageError("MockItNow: " + name + " at " + file + ":" + std::to_string(line) +
@@ -328,6 +333,8 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->is_noexcept = sig.is_noexcept;
   reg->is_member = sig.is_member;
   reg->arity = sig.arity;
+  reg->no_args_decide = sig.no_args_decide;
+  reg->no_args_target = sig.no_args_target;
   reg->session = this;
   reg->loc = {file, line};
   Registration* raw = reg.get();

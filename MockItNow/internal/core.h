@@ -9,6 +9,7 @@
 #define MOCKITNOW_INTERNAL_CORE_H_
 
 #include <any>
+#include <exception>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -58,6 +59,11 @@ struct Registration {
   SourceLoc loc;
   unsigned calls = 0;                  // calls seen while registered
   std::unique_ptr<ExpectationBase> default_behaviour;
+  // Backends whose hook cannot read the arguments (instrument-functions on
+  // x86-64): decide in the hook, then resume the caller in `no_args_target`.
+  int (*no_args_decide)(Registration*) = nullptr;
+  void* no_args_target = nullptr;
+  bool backend_reported = false;       // a backend warning was given once
 };
 
 // What an expectation does when it is chosen.
@@ -133,6 +139,16 @@ struct ThreadState {
   Registration* current = nullptr;  // set by dispatch, read by the trampoline
   RecordScopeState* record_scope = nullptr;
   void* mocker = nullptr;           // the Mocker owning `session`
+  // Hooks that run inside the body (instrument-functions, site == entry):
+  // call-through lets exactly one entry of this function run for real.
+  const void* bypass = nullptr;
+  // Decided in the hook, performed by the no-argument target.
+  struct NoArgsCall {
+    Registration* reg = nullptr;
+    ExpectationBase* chosen = nullptr;
+    bool record = false;
+    std::exception_ptr error;
+  } no_args;
 };
 ThreadState& TS();
 
@@ -181,6 +197,13 @@ struct SignatureInfo {
   bool is_member;
   std::size_t arity;
   std::string (*pretty_params)();  // "(int, std::string const&) const"
+  // For backends that cannot mock every signature (RefuseSignature).
+  const std::type_info* ret_type;
+  std::size_t ret_size;            // 0 for void
+  bool ret_is_class;               // class or union returned by value
+  bool ret_trivially_copyable;
+  int (*no_args_decide)(Registration*);
+  void* no_args_target;
 };
 
 class Session {

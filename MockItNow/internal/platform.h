@@ -14,6 +14,10 @@
 //   3. `DecodeEntry()`: from a function's address find the hook call at its
 //      entry and the address right after it (the "site" the thunk sees as its
 //      return address and the place call-through jumps to).
+//   4. `RefuseSignature()`: why the backend cannot mock a signature, or "".
+// The instrument-functions backend (platform/x86/cyg-x86.cpp) replaces 1, 3
+// and 4: its hook runs after the prologue, keys registrations by the
+// function's entry (site == entry) and call-through sets a one-shot bypass.
 // Everything else (matching, actions, reporting) is shared C++.
 #ifndef MOCKITNOW_INTERNAL_PLATFORM_H_
 #define MOCKITNOW_INTERNAL_PLATFORM_H_
@@ -46,6 +50,10 @@ struct EntryInfo {
 
 // Implemented by platform/<cpu>: decode the prologue at `fn`.
 EntryInfo DecodeEntry(const void* fn);
+
+struct SignatureInfo;
+// Implemented by the backend: non-empty = this signature cannot be mocked.
+std::string RefuseSignature(const SignatureInfo& sig);
 
 // Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
 void PlatformInit();

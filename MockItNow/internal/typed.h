@@ -48,6 +48,13 @@ PredicateArg<F> Matches(F fn, std::string description = "<predicate>") {
 
 namespace internal {
 
+// Why a backend without readable arguments cannot match or use them.
+inline constexpr const char kNoArgsReason[] =
+    "needs the argument values, which the instrument-functions backend cannot "
+    "read on x86-64 (the prologue has already moved them when the hook runs): "
+    "accept any arguments (IgnoreArgs() / no With()), or build with "
+    "MOCKITNOW_BACKEND=fentry";
+
 template <class T>
 using Decay = std::remove_cv_t<std::remove_reference_t<T>>;
 
@@ -117,9 +124,22 @@ template <class T>
 class ArgMatcher {
  public:
   using D = Decay<T>;
-  enum class Kind { kAny, kValue, kPred };
+  enum class Kind { kAny, kValue, kPred, kUnknown };
 
   void SetAny() { kind_ = Kind::kAny; }
+  // Recorded by a backend that cannot read the value: matches nothing.
+  void SetUnknown() { kind_ = Kind::kUnknown; }
+  bool IsAny() const { return kind_ == Kind::kAny; }
+  // The backend could not read the actual value: only "any" matches.
+  bool MatchesUnread(std::size_t index, std::string* why) const {
+    if (kind_ == Kind::kAny) return true;
+    if (why)
+      *why = Name(index) +
+             (kind_ == Kind::kUnknown ? " was not read when it was recorded: matching it "
+                                      : ": matching it ") +
+             kNoArgsReason;
+    return false;
+  }
   // Takes the value from a recorded or direct call; types that can be neither
   // copied nor moved stay "any".
   template <class V>
@@ -149,6 +169,10 @@ class ArgMatcher {
     switch (kind_) {
       case Kind::kAny:
         return true;
+      case Kind::kUnknown:
+        if (why) *why = Name(index) + " was not read when it was recorded: matching it " +
+                        kNoArgsReason;
+        return false;
       case Kind::kPred:
         if (pred_(actual)) return true;
         if (why)
@@ -180,6 +204,8 @@ class ArgMatcher {
     switch (kind_) {
       case Kind::kAny:
         return "_";
+      case Kind::kUnknown:
+        return "<not read>";
       case Kind::kPred:
         return desc_;
       case Kind::kValue:
@@ -386,6 +412,7 @@ class TypedExpectation : public ExpectationBase {
 
   // ----- ExpectationBase -----
   bool Matches(const void* args, std::string* why) const override {
+    if (!args) return MatchesWithoutArgs(why, std::make_index_sequence<kCount>{});
     const ArgsRef& a = *static_cast<const ArgsRef*>(args);
     return MatchImpl(a, why, std::make_index_sequence<kCount>{});
   }
@@ -504,6 +531,7 @@ class TypedExpectation : public ExpectationBase {
   }
 
   static std::string PrintArgs(const void* args) {
+    if (!args) return kArity == 0 ? "()" : "(arguments not read by this backend)";
     const ArgsRef& a = *static_cast<const ArgsRef*>(args);
     std::string s = "(";
     PrintImpl(a, s, std::make_index_sequence<kArity>{});
@@ -529,10 +557,50 @@ class TypedExpectation : public ExpectationBase {
     return Nothing(reg_);
   }
 
+  // ----- backends whose hook cannot read the arguments -----
+
+  // RECORD: the arguments were not read, so they match nothing until the
+  // test says IgnoreArg(s).
+  void MarkArgsUnknown() { MarkImpl(std::make_index_sequence<kArity>{}); }
+  bool RunsOriginal() const { return action_ == ActionKind::kCallOriginal; }
+  // Spies count the call; their arguments stay empty ("not captured").
+  void CountWithoutArgs() {
+    if (capture_) captured_.emplace_back();
+  }
+  R PerformWithoutArgs() {
+    if (!outs_.empty()) {
+      Usage("writing out-parameters of " + reg_->name + " " + kNoArgsReason +
+            "; nothing was written");
+    }
+    CountWithoutArgs();
+    switch (action_) {
+      case ActionKind::kThrow:
+        std::rethrow_exception(throw_);
+      case ActionKind::kInvoke:
+        if constexpr (kCount == 0) {
+          ArgsRef none;
+          return invoke_(none);
+        } else {
+          Usage("Invoke() on " + reg_->name + " " + kNoArgsReason +
+                "; the callable was not run");
+          return Nothing(reg_);
+        }
+      case ActionKind::kReturn:
+        if constexpr (!std::is_void_v<R>) return TakeReturn();
+        return Nothing(reg_);
+      case ActionKind::kCallOriginal:  // decided in the hook; not reached
+      case ActionKind::kNone:
+        break;
+    }
+    return Nothing(reg_);
+  }
+
   static R CallThrough(Registration* reg, ArgsRef& args) {
     using Fn = R (*)(P...);
     Fn body = reinterpret_cast<Fn>(const_cast<unsigned char*>(reg->site));
     UnguardScope unguard;
+    // A hook inside the body (site == entry) would take this call again.
+    if (reg->site == reg->entry) TS().bypass = reg->entry;
     return std::apply([&](auto&... a) -> R { return body(static_cast<P&&>(a)...); },
                       args);
   }
@@ -672,6 +740,19 @@ class TypedExpectation : public ExpectationBase {
     return ok;
   }
   template <std::size_t... Is>
+  bool MatchesWithoutArgs(std::string* why, std::index_sequence<Is...>) const {
+    (void)why;
+    bool ok = true;  // stop at the first argument that must be matched
+    ((ok = ok && std::get<Is>(matchers_).MatchesUnread(
+                     Is >= kSelf ? Is - kSelf : kThisIndex, why)),
+     ...);
+    return ok;
+  }
+  template <std::size_t... Is>
+  void MarkImpl(std::index_sequence<Is...>) {
+    (std::get<Is + kSelf>(matchers_).SetUnknown(), ...);
+  }
+  template <std::size_t... Is>
   void DescribeImpl(std::string& s, std::index_sequence<Is...>) const {
     bool first = true;
     ((Is >= kSelf ? (s += first ? "" : ", ", first = false,
@@ -761,6 +842,49 @@ struct Trampoline {
     if (!chosen) return E::Nothing(reg);
     return static_cast<E*>(chosen)->Perform(args);
   }
+
+  // Backends whose hook cannot read the arguments: the hook asks Decide
+  // (0 = run the real body, 1 = resume the caller in Finish, which has the
+  // return type of the mocked function, so the compiler returns the value).
+  static int Decide(Registration* reg) {
+    ThreadState& ts = TS();
+    ts.current = nullptr;
+    ts.no_args = {};
+    ts.no_args.reg = reg;
+    try {
+      GuardScope guard;
+      Session* s = reg->session;
+      std::unique_lock<std::recursive_mutex> lock(s->mutex, std::defer_lock);
+      if (s->intercept_all_threads) lock.lock();
+      if (s->phase == Phase::kRecord) {
+        auto e = std::make_unique<E>(reg);
+        e->MarkArgsUnknown();
+        s->AddRecorded(std::move(e));
+        ts.no_args.record = true;
+        return 1;
+      }
+      ++reg->calls;
+      E* chosen = static_cast<E*>(s->Select(reg, nullptr, &E::PrintArgs));
+      if (chosen && chosen->RunsOriginal()) {
+        chosen->CountWithoutArgs();
+        return 0;
+      }
+      ts.no_args.chosen = chosen;
+    } catch (...) {
+      ts.no_args.error = std::current_exception();
+    }
+    return 1;
+  }
+  static R Finish() {
+    ThreadState& ts = TS();
+    ThreadState::NoArgsCall call = std::move(ts.no_args);
+    ts.no_args = {};
+    GuardScope guard;
+    if (call.error) std::rethrow_exception(call.error);
+    if (call.record) return E::RecordResult(call.reg);
+    if (!call.chosen) return E::Nothing(call.reg);
+    return static_cast<E*>(call.chosen)->PerformWithoutArgs();
+  }
 };
 
 // What MockItNow needs to know about a function pointer type.
@@ -834,6 +958,19 @@ SignatureInfo MakeSignatureInfo() {
   info.is_member = Tr::kMember;
   info.arity = Tr::kArity;
   info.pretty_params = &PrettyParams<F>;
+  using R = typename Tr::Ret;
+  info.ret_type = &typeid(R);
+  if constexpr (std::is_void_v<R>) {
+    info.ret_size = 0;
+    info.ret_is_class = false;
+    info.ret_trivially_copyable = true;
+  } else {
+    info.ret_size = sizeof(R);
+    info.ret_is_class = std::is_class_v<R> || std::is_union_v<R>;
+    info.ret_trivially_copyable = std::is_trivially_copyable_v<R>;
+  }
+  info.no_args_decide = &Tr::T::Decide;
+  info.no_args_target = reinterpret_cast<void*>(&Tr::T::Finish);
   return info;
 }
 
