@@ -1,5 +1,6 @@
 # mockitnow_instrument(<target> [PATCHABLE]): build <target>'s own sources
-# with the hook MockItNow needs at the entry of every function.
+# with the hook MockItNow needs at the entry of every function: -pg -mfentry,
+# or -finstrument-functions when MOCKITNOW_BACKEND is instrument-functions.
 #
 # The flags are compile-only on purpose: linking with -pg would pull in
 # gcrt1.o and write gmon.out. Link-time optimisation is switched off for the
@@ -20,14 +21,23 @@ function(mockitnow_instrument target)
     message(FATAL_ERROR "mockitnow_instrument: ${CMAKE_CXX_COMPILER_ID} is not supported "
                         "(GCC or Clang with -pg -mfentry are)")
   endif()
-  set(_flags -pg -mfentry)
+  if(NOT DEFINED MOCKITNOW_BACKEND OR MOCKITNOW_BACKEND STREQUAL "fentry")
+    set(_flags -pg -mfentry)
+  elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+    # The hook runs after the prologue; MockItNow unwinds from it to the
+    # caller with the unwind tables, so they must be complete (asynchronous).
+    set(_flags -finstrument-functions -fasynchronous-unwind-tables)
+  else()
+    message(FATAL_ERROR "mockitnow_instrument: unknown MOCKITNOW_BACKEND '${MOCKITNOW_BACKEND}'")
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # Identical code folding would make two functions one, so mocking one
     # would mock both.
     list(APPEND _flags -fno-ipa-icf)
   endif()
   list(APPEND _flags -fno-lto)
-  if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+     NOT MOCKITNOW_BACKEND STREQUAL "instrument-functions")
     # gcc: "-mfentry isn't supported for 32-bit in combination with -fpic".
     list(APPEND _flags -fno-pie -fno-pic)
     set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE OFF)

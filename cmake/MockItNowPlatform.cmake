@@ -15,8 +15,24 @@ if(WIN32)
   message(FATAL_ERROR "MockItNow: the Windows _penter ports are not built yet")
 endif()
 
-set(MOCKITNOW_PLATFORM_SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/../platform/x86/decode-x86.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/../platform/${MOCKITNOW_ABI}/fentry-${MOCKITNOW_ABI}.S
-  ${CMAKE_CURRENT_LIST_DIR}/../platform/${MOCKITNOW_ABI}/platform-${MOCKITNOW_ABI}.cpp)
-message(STATUS "MockItNow: port ${MOCKITNOW_ABI}")
+# The hook: `fentry` (-pg -mfentry, before the prologue) or
+# `instrument-functions` (-finstrument-functions, after it; see docs/backends.md).
+set(MOCKITNOW_BACKEND "fentry" CACHE STRING
+    "How code under test calls MockItNow: fentry or instrument-functions")
+set_property(CACHE MOCKITNOW_BACKEND PROPERTY STRINGS fentry instrument-functions)
+set(_mockitnow_platform ${CMAKE_CURRENT_LIST_DIR}/../platform)
+if(MOCKITNOW_BACKEND STREQUAL "fentry")
+  set(MOCKITNOW_PLATFORM_SOURCES
+    ${_mockitnow_platform}/x86/decode-x86.cpp
+    ${_mockitnow_platform}/${MOCKITNOW_ABI}/fentry-${MOCKITNOW_ABI}.S
+    ${_mockitnow_platform}/${MOCKITNOW_ABI}/platform-${MOCKITNOW_ABI}.cpp)
+elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+  set(MOCKITNOW_PLATFORM_SOURCES
+    ${_mockitnow_platform}/x86/cyg-x86.cpp
+    ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-${MOCKITNOW_ABI}.S
+    ${_mockitnow_platform}/${MOCKITNOW_ABI}/platform-${MOCKITNOW_ABI}.cpp)
+else()
+  message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND must be fentry or "
+                      "instrument-functions, not '${MOCKITNOW_BACKEND}'")
+endif()
+message(STATUS "MockItNow: port ${MOCKITNOW_ABI}, backend ${MOCKITNOW_BACKEND}")

@@ -1,0 +1,279 @@
+// The -finstrument-functions backend (MOCKITNOW_BACKEND=instrument-functions),
+// shared by the x86 ABIs; the per-ABI part is platform/<abi>/cyg-<abi>.S.
+//
+// gcc and clang call `__cyg_profile_func_enter(this_fn, call_site)` after the
+// prologue of every instrumented function (and of every inlined copy of one).
+// When `this_fn` is registered and the hook runs in a real frame of it:
+//   1. libgcc's unwinder walks from the hook to the frame whose IP is the
+//      hook's return address (this_fn) and one frame further (its caller):
+//      that gives the caller's callee-saved registers and this_fn's CFA (the
+//      caller's stack pointer before the call; libgcc reports it as the
+//      caller context's CFA).
+//   2. i386: the arguments are still on the stack at the CFA, so the hook
+//      resumes in the ordinary typed trampoline, entered as if the caller had
+//      called it instead of this_fn (stack pointer = CFA - 4, return address
+//      already there). Everything the -mfentry backend does works, including
+//      struct returns (the hidden pointer is an argument on the stack).
+//   3. x86-64: the argument registers are already reused by the prologue, so
+//      the typed Decide() chooses without arguments (an expectation that
+//      needs them fails clearly), and the caller resumes in Finish(), which
+//      has the mocked function's return type: the compiler puts the value in
+//      rax/xmm0/st(0) or throws. A struct returned in memory (sret) cannot be
+//      mocked: the hidden pointer is gone. Calling the original = the hook
+//      simply returns, so the body runs.
+// Registration keys by the function's entry (`this_fn`), after checking that
+// the code really calls this hook close to its entry.
+#include <sys/types.h>
+#include <unistd.h>
+#include <unwind.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "MockItNow/MockItNow.h"
+#include "MockItNow/internal/platform.h"
+
+extern "C" {
+// From platform/<abi>/cyg-<abi>.S: the ABI's facts and the resume routine.
+// regs = the callee-saved registers in mockitnow_cyg_dwarf_regs order, then
+// the CFA. Loads them, sets the stack pointer to CFA - one word (the return
+// address into the caller) and jumps to `target`.
+[[noreturn]] void mockitnow_cyg_resume(const std::uintptr_t* regs, void* target);
+extern const unsigned char mockitnow_cyg_dwarf_regs[];
+extern const unsigned char mockitnow_cyg_nregs;
+extern const unsigned char mockitnow_cyg_stack_args;  // 1: args at the CFA
+
+void* _Unwind_FindEnclosingFunction(void* pc);
+void __cyg_profile_func_enter(void* this_fn, void* call_site);
+void __cyg_profile_func_exit(void* this_fn, void* call_site);
+}
+
+namespace MockItNow {
+namespace internal {
+namespace {
+
+using Byte = unsigned char;
+constexpr bool k64 = sizeof(void*) == 8;
+constexpr int kScanBytes = 256;  // how far after the entry the hook call may be
+
+std::string Hex(const void* p) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%p", p);
+  return buf;
+}
+
+// Reads memory that may be unmapped without faulting (write(2) to a pipe
+// reports EFAULT instead).
+class SafeReader {
+ public:
+  SafeReader() {
+    if (pipe(fds_) != 0) fds_[0] = fds_[1] = -1;
+  }
+  ~SafeReader() {
+    if (fds_[0] >= 0) close(fds_[0]);
+    if (fds_[1] >= 0) close(fds_[1]);
+  }
+  bool Read(const void* from, void* to, std::size_t n) {
+    if (fds_[0] < 0) return false;
+    if (write(fds_[1], from, n) != static_cast<ssize_t>(n)) return false;
+    return read(fds_[0], to, n) == static_cast<ssize_t>(n);
+  }
+
+ private:
+  int fds_[2];
+};
+
+std::int32_t Rel32(const Byte* p) {
+  std::int32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+const Byte* Absolute32(std::int32_t v) {
+  return reinterpret_cast<const Byte*>(
+      static_cast<std::uintptr_t>(static_cast<std::uint32_t>(v)));
+}
+
+// A PLT stub (ff 25 / bnd ff 25, optionally after endbr) jumps through a GOT
+// slot: return what the slot holds, or `p` itself.
+const Byte* FollowPlt(const Byte* p, SafeReader& mem) {
+  for (int hop = 0; hop < 4; ++hop) {
+    Byte b[12];
+    if (!mem.Read(p, b, sizeof b)) return p;
+    int i = 0;
+    if (b[0] == 0xf3 && b[1] == 0x0f && b[2] == 0x1e && (b[3] == 0xfa || b[3] == 0xfb))
+      i = 4;
+    if (b[i] == 0xf2) ++i;  // bnd
+    if (b[i] != 0xff || b[i + 1] != 0x25) return p;
+    const Byte* slot =
+        k64 ? p + i + 6 + Rel32(b + i + 2) : Absolute32(Rel32(b + i + 2));
+    const Byte* next;
+    if (!mem.Read(slot, &next, sizeof next)) return p;
+    p = next;
+  }
+  return p;
+}
+
+bool IsHook(const Byte* target, const Byte* hook, SafeReader& mem) {
+  return target == hook || FollowPlt(target, mem) == hook;
+}
+
+// ---- the hook's slow path ---------------------------------------------------
+
+struct Walk {
+  std::uintptr_t ra;  // the hook's return address: an IP inside this_fn
+  int state = 0;      // 0: looking for this_fn, 1: next is the caller, 2: done
+  int depth = 0;
+  std::uintptr_t regs[16];
+};
+
+_Unwind_Reason_Code Step(struct _Unwind_Context* ctx, void* arg) {
+  Walk* w = static_cast<Walk*>(arg);
+  if (w->state == 0) {
+    if (_Unwind_GetIP(ctx) == w->ra) {
+      w->state = 1;
+    } else if (++w->depth > 8) {
+      return _URC_END_OF_STACK;
+    }
+    return _URC_NO_REASON;
+  }
+  // The caller's frame. libgcc's CFA of a context is the stack pointer in
+  // that frame, i.e. the CFA of the frame it called: this_fn's CFA.
+  for (unsigned i = 0; i < mockitnow_cyg_nregs; ++i)
+    w->regs[i] = _Unwind_GetGR(ctx, mockitnow_cyg_dwarf_regs[i]);
+  w->regs[mockitnow_cyg_nregs] = _Unwind_GetCFA(ctx);
+  w->state = 2;
+  return _URC_END_OF_STACK;
+}
+
+void ReportOnce(Registration* reg, const std::string& message) {
+  GuardScope guard;
+  if (reg->backend_reported) return;
+  reg->backend_reported = true;
+  reg->session->ReportUsage(message, reg->loc.file.c_str(), reg->loc.line);
+}
+
+__attribute__((noinline)) void Enter(void* fn, void* ra) {
+  void* target = mockitnow_dispatch(fn, nullptr);
+  if (!target) return;
+  ThreadState& ts = TS();
+  Registration* reg = ts.current;
+  if (ts.bypass == fn) {  // call-through: this entry runs the real body
+    ts.bypass = nullptr;
+    ts.current = nullptr;
+    return;
+  }
+  void* here = _Unwind_FindEnclosingFunction(ra);
+  if (here != fn) {
+    // An inlined (or cloned) copy of the function: nothing to return from.
+    ts.current = nullptr;
+    ReportOnce(reg, "MockItNow: a copy of " + reg->name + " inlined or cloned into the "
+                    "function at " + Hex(here) + " ran for real: the mock cannot take "
+                    "calls that do not reach the function's own code. Keep it out of "
+                    "line (MOCKITNOW_MOCKABLE: noinline, weak) or move its callers to "
+                    "another translation unit");
+    return;
+  }
+  Walk w;
+  w.ra = reinterpret_cast<std::uintptr_t>(ra);
+  _Unwind_Backtrace(&Step, &w);
+  if (w.state != 2) {
+    ts.current = nullptr;
+    ReportOnce(reg, "MockItNow: cannot unwind from the hook in " + reg->name +
+                    " to its caller (no unwind information?); the call ran for real. "
+                    "Build the code under test with -fasynchronous-unwind-tables");
+    return;
+  }
+  if (!mockitnow_cyg_stack_args) {
+    if (reg->no_args_decide(reg) == 0) return;  // call the original: run the body
+    target = reg->no_args_target;
+  }
+  mockitnow_cyg_resume(w.regs, target);
+}
+
+}  // namespace
+
+EntryInfo DecodeEntry(const void* fn) {
+  EntryInfo info;
+  if (!fn) {
+    info.error = "the function address is null";
+    return info;
+  }
+  SafeReader mem;
+  const Byte* entry = FollowPlt(static_cast<const Byte*>(fn), mem);
+  info.entry = entry;
+  const Byte* start =
+      static_cast<const Byte*>(_Unwind_FindEnclosingFunction(const_cast<Byte*>(entry) + 1));
+  if (start != entry) {
+    info.error = "no function with unwind information starts at " + Hex(entry) +
+                 " (the instrument-functions backend identifies functions by their "
+                 "unwind tables; compile the code under test with "
+                 "mockitnow_instrument(<target>))";
+    return info;
+  }
+  const Byte* hook = FollowPlt(reinterpret_cast<const Byte*>(&__cyg_profile_func_enter), mem);
+  Byte code[kScanBytes + 8];
+  std::size_t have = 0;
+  while (have < sizeof code && mem.Read(entry + have, code + have, 8)) have += 8;
+  for (std::size_t i = 0; i + 6 <= have; ++i) {
+    const Byte* q = code + i;
+    const Byte* site = nullptr;
+    const Byte* target = nullptr;
+    if (q[0] == 0xe8) {
+      site = entry + i + 5;
+      target = site + Rel32(q + 1);
+    } else if (q[0] == 0x67 && q[1] == 0xe8 && i + 7 <= have) {
+      site = entry + i + 6;
+      target = site + Rel32(q + 2);
+    } else if (q[0] == 0xff && q[1] == 0x15) {
+      site = entry + i + 6;
+      const Byte* slot = k64 ? site + Rel32(q + 2) : Absolute32(Rel32(q + 2));
+      if (!mem.Read(slot, &target, sizeof target)) continue;
+    } else {
+      continue;
+    }
+    if (!IsHook(target, hook, mem)) continue;
+    // A real call instruction of this very function, not bytes of another.
+    if (_Unwind_FindEnclosingFunction(const_cast<Byte*>(site)) != entry) break;
+    info.site = entry;  // the hook sees this_fn: the entry is the key
+    return info;
+  }
+  info.error = "its code at " + Hex(entry) + " does not call __cyg_profile_func_enter "
+               "near its entry; compile the code under test with -finstrument-functions "
+               "(CMake: mockitnow_instrument(<target>) with MOCKITNOW_BACKEND="
+               "instrument-functions) and define the function outside the test's "
+               "translation unit";
+  return info;
+}
+
+std::string RefuseSignature(const SignatureInfo& sig) {
+  if (mockitnow_cyg_stack_args) return {};  // i386: the hidden pointer is on the stack
+  // x86-64 SysV: a class is returned in memory when it is larger than 16 bytes
+  // or not trivially copyable (non-trivial for the purposes of calls).
+  if (sig.ret_is_class && (sig.ret_size > 16 || !sig.ret_trivially_copyable)) {
+    return "it returns " + Prettify(Demangle(sig.ret_type->name())) +
+           " in memory (through a hidden pointer that the prologue has already "
+           "moved when the instrument-functions hook runs), which this backend "
+           "cannot do on x86-64: build with MOCKITNOW_BACKEND=fentry, or mock a "
+           "function returning a scalar";
+  }
+  return {};
+}
+
+}  // namespace internal
+}  // namespace MockItNow
+
+extern "C" {
+
+__attribute__((no_instrument_function)) void __cyg_profile_func_enter(void* this_fn,
+                                                                       void*) {
+  if (__builtin_expect(!mockitnow_active, 1)) return;
+  MockItNow::internal::Enter(this_fn, __builtin_return_address(0));
+}
+
+__attribute__((no_instrument_function)) void __cyg_profile_func_exit(void*, void*) {}
+
+}  // extern "C"
