@@ -1,6 +1,12 @@
 # MockItNow's test suite: GoogleTest executables, one per component, over
 # code under test ("cut") built with mockitnow_instrument().
 
+# The instrument-functions backend has its own behaviour suite.
+if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+  add_subdirectory(cyg)
+  return()
+endif()
+
 # The code under test, instrumented, in its own translation units so the
 # optimiser cannot see through the functions the tests mock.
 add_compile_options(-Wall -Wextra)

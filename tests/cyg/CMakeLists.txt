@@ -1,0 +1,20 @@
+# The behaviour suite of the instrument-functions backend
+# (MOCKITNOW_BACKEND=instrument-functions). The -mfentry suite in tests/
+# assumes what that backend can do on every ABI (read arguments, return
+# structs in memory), so this list replaces it; what this backend cannot do
+# is tested as the error it reports (see docs/backends.md).
+add_compile_options(-Wall -Wextra)
+
+add_library(mockitnow_cyg_cut STATIC cut/cyg_cut.cpp cut/cyg_callers.cpp)
+target_include_directories(mockitnow_cyg_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_instrument(mockitnow_cyg_cut)
+
+# Built WITHOUT instrumentation: registering it must fail clearly.
+add_library(mockitnow_cyg_cut_plain STATIC cut/cyg_plain.cpp)
+target_include_directories(mockitnow_cyg_cut_plain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+mockitnow_add_gtest(test_cyg_backend
+  SOURCES test_cyg_backend.cpp
+  LIBS mockitnow_cyg_cut mockitnow_cyg_cut_plain
+  LABELS "unit;cyg")
+target_include_directories(test_cyg_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,0 +1,34 @@
+// Instrumented functions the instrument-functions suite mocks.
+#include "cut/cyg_cut.h"
+
+#include <cstdio>
+
+namespace Cyg {
+int Add(int a, int b) { return a + b; }
+int Answer() { return 42; }
+long* Where() {
+  static long here = 5;
+  return &here;
+}
+float Ratio(int n) { return static_cast<float>(n) / 2.0f; }
+double Scale(double x) { return x * 3.0; }
+long double Precise(long double x) { return x / 3.0L; }
+Pair MakePair(int a) { return {a, a + 1}; }
+std::string Greet(const std::string& who) { return "hello " + who; }
+void Log(int level) { std::printf("log %d\n", level); }
+int Safe(int x) noexcept { return x; }
+// weak: the optimiser may not turn the recursion into a loop.
+__attribute__((weak)) int Recurse(int n) { return n == 0 ? 0 : n + Recurse(n - 1); }
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wattributes"
+__attribute__((always_inline)) int Doubled(int x) { return 2 * x; }
+#pragma GCC diagnostic pop
+
+int Counter::Get(int i) const { return value_ + i; }
+int Counter::Bump() { return ++value_; }
+}  // namespace Cyg
+
+namespace CygCallers {
+int DoubledInline(int x) { return Cyg::Doubled(x) + 1; }
+}  // namespace CygCallers

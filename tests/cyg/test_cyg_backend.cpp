@@ -1,0 +1,394 @@
+// The instrument-functions backend (-finstrument-functions): what it does, and
+// the clear error it gives where it cannot. docs/backends.md names these tests.
+//
+// One suite for both ABIs. Where the ABIs differ (x86-64 cannot read the
+// arguments, i386 can), the same test checks the behaviour of the ABI it is
+// built for: the capability on i386, the expected error on x86-64.
+#include <stdexcept>
+#include <string>
+
+#include "cut/cyg_cut.h"
+#include "test_support.h"
+
+using mockitnow_test::CollectFailures;
+using Kind = MockItNow::Failure::Kind;
+
+namespace {
+constexpr bool kArgsReadable = sizeof(void*) == 4;  // i386: on the stack
+constexpr const char kNeedsArgs[] = "needs the argument values";
+
+bool Contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+}  // namespace
+
+// ---- return values -----------------------------------------------------------
+
+TEST(CygReturn, Int) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Add).Return(42);
+  EXPECT_EQ(CygCallers::Add(1, 2), 42);
+}
+
+TEST(CygReturn, ZeroArgumentRecordReplay) {
+  MockItNow::Mocker mocker;
+  REGISTER(Cyg::Answer);
+  RECORD {
+    EXPECT_RETURN(Cyg::Answer(), 1);
+    EXPECT_RETURN(Cyg::Answer(), 2);
+  }
+  REPLAY { EXPECT_EQ(CygCallers::AnswerTwice(), 3); }
+}
+
+TEST(CygReturn, Pointer) {
+  static long mine = 99;
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Where).Return(&mine);
+  EXPECT_EQ(CygCallers::Where(), &mine);
+}
+
+TEST(CygReturn, Float) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Ratio).Return(0.25f);
+  EXPECT_EQ(CygCallers::Ratio(9), 0.25f);
+}
+
+TEST(CygReturn, Double) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Scale).Return(-1.5);
+  EXPECT_EQ(CygCallers::Scale(2.0), -1.5);
+}
+
+TEST(CygReturn, LongDouble) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Precise).Return(7.25L).Times(2);
+  EXPECT_EQ(CygCallers::Precise(1.0L), 7.25L);
+  // The x87 stack stays balanced: more long double arithmetic still works.
+  EXPECT_EQ(CygCallers::Precise(3.0L) + 0.0L, 7.25L);
+}
+
+TEST(CygReturn, SmallStructInRegisters) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::MakePair).Return(Cyg::Pair{10, 20});
+  EXPECT_EQ(CygCallers::PairSum(1), 30);
+}
+
+TEST(CygReturn, VoidIsSkipped) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Log).Times(2);
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(CygCallers::LogTwice(3), 3);
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");  // the body did not run
+}
+
+// Returned through a hidden pointer: on i386 it is on the stack and the
+// typed trampoline uses it; on x86-64 it is gone, so registration refuses.
+TEST(CygReturn, StructInMemory) {
+  MockItNow::Mocker mocker;
+  if (kArgsReadable) {
+    MOCKITNOW_EXPECT_CALL(Cyg::Greet).Return(std::string("mocked"));
+    EXPECT_EQ(CygCallers::Welcome("ann"), "mocked!");
+  } else {
+    try {
+      REGISTER(Cyg::Greet);
+      ADD_FAILURE() << "registration accepted a struct returned in memory";
+    } catch (const MockItNow::UsageError& e) {
+      EXPECT_TRUE(Contains(e.what(), "in memory")) << e.what();
+      EXPECT_TRUE(Contains(e.what(), "MOCKITNOW_BACKEND=fentry")) << e.what();
+    }
+    EXPECT_EQ(CygCallers::Welcome("ann"), "hello ann!");
+  }
+}
+
+// ---- exceptions --------------------------------------------------------------
+
+TEST(CygThrow, CaughtByTheCaller) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Add).Throw(std::runtime_error("boom"));
+  EXPECT_EQ(CygCallers::AddOrMinusOne(1, 2), -1);
+}
+
+TEST(CygThrow, ReachesTheTest) {
+  MockItNow::Mocker mocker;
+  REGISTER(Cyg::Answer);
+  RECORD { EXPECT_THROW(Cyg::Answer(), std::logic_error("no answer")); }
+  REPLAY {
+    try {
+      CygCallers::AnswerTwice();
+      ADD_FAILURE() << "no exception";
+    } catch (const std::logic_error& e) {
+      EXPECT_STREQ(e.what(), "no answer");
+    }
+  }
+}
+
+TEST(CygThrow, NoexceptIsRefused) {
+  CollectFailures failures;
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Safe).Throw(std::runtime_error("x")).AnyNumber();
+  EXPECT_TRUE(failures.Has(Kind::kUsage)) << failures.All();
+  EXPECT_TRUE(Contains(failures.All(), "noexcept")) << failures.All();
+}
+
+// ---- counting and order --------------------------------------------------------
+
+TEST(CygCount, CallCountAndTimes) {
+  MockItNow::Mocker mocker;
+  auto reg = REGISTER(Cyg::Answer).DefaultReturn(5);
+  EXPECT_EQ(CygCallers::AnswerTwice(), 10);
+  EXPECT_EQ(CygCallers::AnswerTwice(), 10);
+  EXPECT_EQ(reg.CallCount(), 4u);
+  EXPECT_EQ(mocker.CallCount(&Cyg::Answer), 4u);
+}
+
+TEST(CygCount, TooManyCallsReported) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Answer).Return(1).Times(1);
+    CygCallers::AnswerTwice();
+  }
+  EXPECT_TRUE(failures.Has(Kind::kTooManyCalls)) << failures.All();
+}
+
+TEST(CygCount, MissingCallReported) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Answer).Return(1).Times(3);
+    CygCallers::AnswerTwice();
+  }
+  EXPECT_TRUE(failures.Has(Kind::kMissingCall)) << failures.All();
+}
+
+TEST(CygCount, UnexpectedCallReported) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Cyg::Answer);
+    RECORD {}
+    REPLAY { EXPECT_EQ(CygCallers::AnswerTwice(), 0); }
+  }
+  EXPECT_TRUE(failures.Has(Kind::kUnexpectedCall)) << failures.All();
+}
+
+TEST(CygOrder, RecordedOrderIsReplayed) {
+  MockItNow::Mocker mocker;
+  REGISTER(Cyg::Answer);
+  REGISTER(Cyg::Add);
+  RECORD {
+    EXPECT_RETURN(Cyg::Answer(), 3);
+    EXPECT_RETURN(Cyg::Add(1, 2), 4);
+    if (!kArgsReadable) LAST_CALL().IgnoreArgs();
+  }
+  REPLAY { EXPECT_EQ(CygCallers::AnswerThenAdd(), 304); }
+}
+
+TEST(CygOrder, WrongOrderReported) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Cyg::Answer);
+    REGISTER(Cyg::Add);
+    RECORD {
+      EXPECT_RETURN(Cyg::Add(1, 2), 4).IgnoreArgs();
+      EXPECT_RETURN(Cyg::Answer(), 3);
+    }
+    REPLAY { CygCallers::AnswerThenAdd(); }
+  }
+  EXPECT_TRUE(failures.Has(Kind::kWrongOrder)) << failures.All();
+}
+
+// ---- the original ----------------------------------------------------------------
+
+TEST(CygOriginal, CallThroughRunsTheBody) {
+  MockItNow::Mocker mocker;
+  REGISTER(Cyg::Answer);
+  RECORD {
+    EXPECT_CALL_THROUGH(Cyg::Answer());
+    EXPECT_RETURN(Cyg::Answer(), 1);
+  }
+  REPLAY { EXPECT_EQ(CygCallers::AnswerTwice(), 43); }
+}
+
+TEST(CygOriginal, DefaultCallOriginalWithArguments) {
+  MockItNow::Mocker mocker;
+  auto reg = REGISTER(Cyg::Add).DefaultCallOriginal();
+  EXPECT_EQ(CygCallers::Add(20, 3), 23);
+  EXPECT_EQ(reg.CallCount(), 1u);
+}
+
+TEST(CygOriginal, RecursiveSpyCountsEveryCall) {
+  MockItNow::Mocker mocker;
+  auto spy = MOCKITNOW_SPY(Cyg::Recurse);
+  EXPECT_EQ(CygCallers::Recurse(3), 6);
+  EXPECT_EQ(spy.CallCount(), 4u);
+}
+
+TEST(CygOriginal, RestoredAfterTheMocker) {
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Add).Return(0);
+    EXPECT_EQ(CygCallers::Add(1, 2), 0);
+  }
+  EXPECT_EQ(CygCallers::Add(1, 2), 3);
+}
+
+TEST(CygOriginal, UnregisteredFunctionsRunForReal) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Answer).Return(0);
+  EXPECT_EQ(CygCallers::Add(1, 2), 3);
+  EXPECT_EQ(CygCallers::Scale(2.0), 6.0);
+  EXPECT_EQ(CygCallers::AnswerThenAdd(), 3);
+}
+
+// ---- members ---------------------------------------------------------------------
+
+TEST(CygMember, ReturnAndCount) {
+  MockItNow::Mocker mocker;
+  auto reg = REGISTER(Cyg::Counter::Bump).DefaultReturn(100);
+  Cyg::Counter c;
+  EXPECT_EQ(CygCallers::Bump(c), 100);
+  EXPECT_EQ(CygCallers::Bump(c), 100);
+  EXPECT_EQ(reg.CallCount(), 2u);
+}
+
+TEST(CygMember, OnObject) {
+  CollectFailures failures;
+  Cyg::Counter a, b;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Counter::Get).OnObject(&a).With(MockItNow::Any).Return(1);
+    EXPECT_EQ(CygCallers::Get(a, 0), kArgsReadable ? 1 : 0);
+  }
+  if (kArgsReadable) {
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  } else {
+    EXPECT_TRUE(failures.Has(Kind::kWrongArguments)) << failures.All();
+    EXPECT_TRUE(Contains(failures.All(), "the object (this): matching it")) << failures.All();
+    EXPECT_TRUE(Contains(failures.All(), kNeedsArgs)) << failures.All();
+  }
+  (void)b;
+}
+
+// ---- arguments ---------------------------------------------------------------------
+
+TEST(CygArgs, WithValue) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Add).With(1, 2).Return(50);
+    EXPECT_EQ(CygCallers::Add(1, 2), kArgsReadable ? 50 : 0);
+  }
+  if (kArgsReadable) {
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  } else {
+    EXPECT_TRUE(failures.Has(Kind::kWrongArguments)) << failures.All();
+    EXPECT_TRUE(Contains(failures.All(), "argument 0: matching it " + std::string(kNeedsArgs)))
+        << failures.All();
+  }
+}
+
+TEST(CygArgs, WrongValueDetected) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Add).With(1, 2).Return(50);
+    CygCallers::Add(1, 3);
+  }
+  EXPECT_TRUE(failures.Has(Kind::kWrongArguments)) << failures.All();
+  if (kArgsReadable) {
+    EXPECT_TRUE(Contains(failures.All(), "argument 1 is 3, expected 2")) << failures.All();
+  } else {
+    EXPECT_TRUE(Contains(failures.All(), kNeedsArgs)) << failures.All();
+  }
+}
+
+TEST(CygArgs, RecordedArguments) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Cyg::Add);
+    RECORD { EXPECT_RETURN(Cyg::Add(1, 2), 9); }
+    REPLAY { EXPECT_EQ(CygCallers::Add(1, 2), kArgsReadable ? 9 : 0); }
+  }
+  if (kArgsReadable) {
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  } else {
+    EXPECT_TRUE(failures.Has(Kind::kWrongArguments)) << failures.All();
+    EXPECT_TRUE(Contains(failures.All(), "argument 0 was not read when it was recorded"))
+        << failures.All();
+  }
+}
+
+TEST(CygArgs, RecordedArgumentsIgnored) {
+  MockItNow::Mocker mocker;
+  REGISTER(Cyg::Add);
+  RECORD { EXPECT_RETURN(Cyg::Add(1, 2), 9).IgnoreArgs(); }
+  REPLAY { EXPECT_EQ(CygCallers::Add(5, 6), 9); }
+}
+
+TEST(CygArgs, SpyArgument) {
+  MockItNow::Mocker mocker;
+  auto spy = MOCKITNOW_SPY(Cyg::Add);
+  EXPECT_EQ(CygCallers::Add(4, 5), 9);
+  ASSERT_EQ(spy.CallCount(), 1u);
+  if (kArgsReadable) {
+    EXPECT_EQ(spy.Arg<1>(0), 5);
+  } else {
+    try {
+      (void)spy.Arg<1>(0);
+      ADD_FAILURE() << "a spy argument the backend cannot read was returned";
+    } catch (const MockItNow::UsageError& e) {
+      EXPECT_TRUE(Contains(e.what(), "not captured")) << e.what();
+    }
+  }
+}
+
+TEST(CygArgs, Invoke) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Add).Invoke([](int a, int b) { return a * b; });
+    EXPECT_EQ(CygCallers::Add(4, 5), kArgsReadable ? 20 : 0);
+  }
+  if (kArgsReadable) {
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  } else {
+    EXPECT_TRUE(Contains(failures.All(), "Invoke() on Cyg::Add(int, int) " +
+                                             std::string(kNeedsArgs)))
+        << failures.All();
+  }
+}
+
+TEST(CygArgs, InvokeWithoutArguments) {
+  MockItNow::Mocker mocker;
+  int n = 0;
+  MOCKITNOW_EXPECT_CALL(Cyg::Answer).Invoke([&] { return ++n; }).Times(2);
+  EXPECT_EQ(CygCallers::AnswerTwice(), 3);
+}
+
+// ---- which functions ----------------------------------------------------------------
+
+TEST(CygIdentify, NotInstrumentedIsRefused) {
+  MockItNow::Mocker mocker;
+  try {
+    REGISTER(CygNotInstrumented);
+    ADD_FAILURE() << "registration accepted a function without the hook";
+  } catch (const MockItNow::UsageError& e) {
+    EXPECT_TRUE(Contains(e.what(), "does not call __cyg_profile_func_enter")) << e.what();
+  }
+}
+
+TEST(CygIdentify, InlinedCopyIsReportedNotMocked) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Cyg::Doubled).DefaultReturn(100);
+    EXPECT_EQ(CygCallers::DoubledCall(3), 101);   // the function's own code
+    EXPECT_EQ(CygCallers::DoubledInline(3), 7);   // an inlined copy: real
+    EXPECT_EQ(CygCallers::DoubledInline(4), 9);   // reported once
+  }
+  ASSERT_EQ(failures.failures.size(), 1u) << failures.All();
+  EXPECT_TRUE(Contains(failures.All(), "inlined or cloned")) << failures.All();
+}
