@@ -27,10 +27,10 @@ if(MOCKITNOW_BACKEND STREQUAL "fentry")
     ${_mockitnow_platform}/${MOCKITNOW_ABI}/fentry-${MOCKITNOW_ABI}.S
     ${_mockitnow_platform}/${MOCKITNOW_ABI}/platform-${MOCKITNOW_ABI}.cpp)
 elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+  # Self-contained: no thunk, so no vector-width selection (platform-<abi>.cpp).
   set(MOCKITNOW_PLATFORM_SOURCES
     ${_mockitnow_platform}/x86/cyg-x86.cpp
-    ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-${MOCKITNOW_ABI}.S
-    ${_mockitnow_platform}/${MOCKITNOW_ABI}/platform-${MOCKITNOW_ABI}.cpp)
+    ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-${MOCKITNOW_ABI}.S)
 else()
   message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND must be fentry or "
                       "instrument-functions, not '${MOCKITNOW_BACKEND}'")

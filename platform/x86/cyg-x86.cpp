@@ -45,6 +45,7 @@ extern "C" {
 extern const unsigned char mockitnow_cyg_dwarf_regs[];
 extern const unsigned char mockitnow_cyg_nregs;
 extern const unsigned char mockitnow_cyg_stack_args;  // 1: args at the CFA
+extern const char mockitnow_cyg_abi_name[];            // "x86_64-sysv"
 
 void* _Unwind_FindEnclosingFunction(void* pc);
 void __cyg_profile_func_enter(void* this_fn, void* call_site);
@@ -248,6 +249,11 @@ EntryInfo DecodeEntry(const void* fn) {
                "translation unit";
   return info;
 }
+
+// No thunk to configure: nothing saves vector registers in this backend.
+void PlatformInit() {}
+
+const char* PlatformName() { return mockitnow_cyg_abi_name; }
 
 std::string RefuseSignature(const SignatureInfo& sig) {
   if (mockitnow_cyg_stack_args) return {};  // i386: the hidden pointer is on the stack
