@@ -1,9 +1,10 @@
 # MockItNow's test suite: GoogleTest executables, one per component, over
 # code under test ("cut") built with mockitnow_instrument().
 
-# The instrument-functions backend has its own behaviour suite.
+# The backend comparison suite (both backends); with instrument-functions it
+# is the only one.
+add_subdirectory(cyg)
 if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
-  add_subdirectory(cyg)
   return()
 endif()
 

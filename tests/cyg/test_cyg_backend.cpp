@@ -1,9 +1,12 @@
-// The instrument-functions backend (-finstrument-functions): what it does, and
-// the clear error it gives where it cannot. docs/backends.md names these tests.
+// The backend comparison suite: what the instrument-functions backend
+// (-finstrument-functions) does, and the clear error it gives where it
+// cannot. docs/backends.md names these tests. The same file is built for the
+// fentry backend too (MOCKITNOW_TEST_CYG=0), so every row of the table is the
+// same test on both backends.
 //
-// One suite for both ABIs. Where the ABIs differ (x86-64 cannot read the
-// arguments, i386 can), the same test checks the behaviour of the ABI it is
-// built for: the capability on i386, the expected error on x86-64.
+// Where backends or ABIs differ (instrument-functions on x86-64 cannot read
+// the arguments; on i386 it can, and fentry always can), the same test checks
+// the behaviour of the build it is in: the capability, or the expected error.
 #include <stdexcept>
 #include <string>
 
@@ -14,7 +17,9 @@ using mockitnow_test::CollectFailures;
 using Kind = MockItNow::Failure::Kind;
 
 namespace {
-constexpr bool kArgsReadable = sizeof(void*) == 4;  // i386: on the stack
+constexpr bool kCyg = MOCKITNOW_TEST_CYG;  // the instrument-functions backend
+// fentry: always; instrument-functions: i386 only (on the stack at the CFA).
+constexpr bool kArgsReadable = !kCyg || sizeof(void*) == 4;
 constexpr const char kNeedsArgs[] = "needs the argument values";
 
 bool Contains(const std::string& s, const std::string& part) {
@@ -128,6 +133,28 @@ TEST(CygThrow, NoexceptIsRefused) {
   MOCKITNOW_EXPECT_CALL(Cyg::Safe).Throw(std::runtime_error("x")).AnyNumber();
   EXPECT_TRUE(failures.Has(Kind::kUsage)) << failures.All();
   EXPECT_TRUE(Contains(failures.All(), "noexcept")) << failures.All();
+}
+
+TEST(CygThrow, CleanupsInTheCallerRun) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Add).Throw(std::runtime_error("boom"));
+  int destroyed = 0;
+  try {
+    CygCallers::AddWithCleanup(1, 2, &destroyed);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(destroyed, 1);
+}
+
+// ---- the caller's registers ------------------------------------------------------
+
+TEST(CygRegisters, CalleeSavedSurviveAMockedCall) {
+  const long real = CygCallers::ManyLive(2);  // r = 6 + 10
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Cyg::Add).Return(1000).Times(2);
+  EXPECT_EQ(CygCallers::ManyLive(2), real - 16 + 1000);
+  EXPECT_EQ(CygCallers::ManyLive(2), real - 16 + 1000);
 }
 
 // ---- counting and order --------------------------------------------------------
@@ -361,6 +388,36 @@ TEST(CygArgs, Invoke) {
   }
 }
 
+TEST(CygArgs, OutParameter) {
+  CollectFailures failures;
+  int area = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::ReadSize).SetArg<0>(640).SetArg<1>(480).Return(true);
+    area = CygCallers::Area();
+  }
+  if (kArgsReadable) {
+    EXPECT_EQ(area, 640 * 480);
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  } else {
+    EXPECT_EQ(area, 0);  // nothing written, never a wrong value
+    EXPECT_TRUE(Contains(failures.All(), "writing out-parameters of Cyg::ReadSize(int*, int*) " +
+                                             std::string(kNeedsArgs)))
+        << failures.All();
+  }
+}
+
+TEST(CygArgs, MemberArgument) {
+  CollectFailures failures;
+  Cyg::Counter c;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Counter::Get).With(3).Return(30);
+    EXPECT_EQ(CygCallers::Get(c, 3), kArgsReadable ? 30 : 0);
+  }
+  EXPECT_EQ(failures.failures.empty(), kArgsReadable) << failures.All();
+}
+
 TEST(CygArgs, InvokeWithoutArguments) {
   MockItNow::Mocker mocker;
   int n = 0;
@@ -376,7 +433,9 @@ TEST(CygIdentify, NotInstrumentedIsRefused) {
     REGISTER(CygNotInstrumented);
     ADD_FAILURE() << "registration accepted a function without the hook";
   } catch (const MockItNow::UsageError& e) {
-    EXPECT_TRUE(Contains(e.what(), "does not call __cyg_profile_func_enter")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), kCyg ? "does not call __cyg_profile_func_enter"
+                                        : "has no hook call"))
+        << e.what();
   }
 }
 
@@ -389,6 +448,11 @@ TEST(CygIdentify, InlinedCopyIsReportedNotMocked) {
     EXPECT_EQ(CygCallers::DoubledInline(3), 7);   // an inlined copy: real
     EXPECT_EQ(CygCallers::DoubledInline(4), 9);   // reported once
   }
-  ASSERT_EQ(failures.failures.size(), 1u) << failures.All();
-  EXPECT_TRUE(Contains(failures.All(), "inlined or cloned")) << failures.All();
+  if (kCyg) {
+    ASSERT_EQ(failures.failures.size(), 1u) << failures.All();
+    EXPECT_TRUE(Contains(failures.All(), "inlined or cloned")) << failures.All();
+  } else {
+    // -mfentry: an inlined copy has no hook; it runs for real, silently.
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  }
 }

@@ -36,4 +36,28 @@ int Get(const Cyg::Counter& c, int i) { return c.Get(i); }
 int Bump(Cyg::Counter& c) { return c.Bump(); }
 int Recurse(int n) { return Cyg::Recurse(n); }
 int DoubledCall(int x) { return Cyg::Doubled(x) + 1; }
+int Area() {
+  int w = 0, h = 0;
+  if (!Cyg::ReadSize(&w, &h)) return -1;
+  return w * h;
+}
+long ManyLive(long x) {
+  // Six values that the optimiser keeps in callee-saved registers across the
+  // call: a mock that resumed with a wrong register file would change them.
+  volatile long seed = x;
+  long a = seed * 3, b = seed * 5, c = seed * 7, d = seed * 11, e = seed * 13,
+       f = seed * 17;
+  int r = Cyg::Add(static_cast<int>(a), static_cast<int>(b));
+  return a + 2 * b + 3 * c + 4 * d + 5 * e + 6 * f + r;
+}
+namespace {
+struct Cleanup {
+  int* n;
+  ~Cleanup() { ++*n; }
+};
+}  // namespace
+int AddWithCleanup(int a, int b, int* destroyed) {
+  Cleanup c{destroyed};
+  return Cyg::Add(a, b);
+}
 }  // namespace CygCallers

@@ -21,6 +21,7 @@ void Log(int level);
 int Safe(int x) noexcept;
 int Recurse(int n);  // n + Recurse(n - 1), 0 at 0
 int Doubled(int x);  // also always inlined into CygCallers::DoubledInline
+bool ReadSize(int* width, int* height);  // out-parameters: 1 x 1
 
 class Counter {
  public:
@@ -51,6 +52,11 @@ int Bump(Cyg::Counter& c);
 int Recurse(int n);
 int DoubledInline(int x);  // Doubled(x) + 1, Doubled inlined
 int DoubledCall(int x);    // Doubled(x) + 1, a real call
+int Area();                // ReadSize -> w * h, or -1
+// Keeps many values live across a call to Add (callee-saved registers at -O2).
+long ManyLive(long x);
+// Calls Add with an object whose destructor increments *destroyed.
+int AddWithCleanup(int a, int b, int* destroyed);
 }  // namespace CygCallers
 
 // Defined in cut/cyg_plain.cpp, which is NOT instrumented.
