@@ -150,11 +150,14 @@ _Unwind_Reason_Code Step(struct _Unwind_Context* ctx, void* arg) {
   return _URC_END_OF_STACK;
 }
 
-void ReportOnce(Registration* reg, const std::string& message) {
+// Reports a backend problem once per registration; the message is built
+// under the guard too (inline library code it runs may be an instrumented copy).
+template <class MakeMessage>
+void ReportOnce(Registration* reg, MakeMessage make) {
   GuardScope guard;
   if (reg->backend_reported) return;
   reg->backend_reported = true;
-  reg->session->ReportUsage(message, reg->loc.file.c_str(), reg->loc.line);
+  reg->session->ReportUsage(make(), reg->loc.file.c_str(), reg->loc.line);
 }
 
 __attribute__((noinline)) void Enter(void* fn, void* ra) {
@@ -171,11 +174,13 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   if (here != fn) {
     // An inlined (or cloned) copy of the function: nothing to return from.
     ts.current = nullptr;
-    ReportOnce(reg, "MockItNow: a copy of " + reg->name + " inlined or cloned into the "
-                    "function at " + Hex(here) + " ran for real: the mock cannot take "
-                    "calls that do not reach the function's own code. Keep it out of "
-                    "line (MOCKITNOW_MOCKABLE: noinline, weak) or move its callers to "
-                    "another translation unit");
+    ReportOnce(reg, [&] {
+      return "MockItNow: a copy of " + reg->name + " inlined or cloned into the "
+             "function at " + Hex(here) + " ran for real: the mock cannot take "
+             "calls that do not reach the function's own code. Keep it out of "
+             "line (MOCKITNOW_MOCKABLE: noinline, weak) or move its callers to "
+             "another translation unit";
+    });
     return;
   }
   Walk w;
@@ -183,9 +188,11 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   _Unwind_Backtrace(&Step, &w);
   if (w.state != 2) {
     ts.current = nullptr;
-    ReportOnce(reg, "MockItNow: cannot unwind from the hook in " + reg->name +
-                    " to its caller (no unwind information?); the call ran for real. "
-                    "Build the code under test with -fasynchronous-unwind-tables");
+    ReportOnce(reg, [&] {
+      return "MockItNow: cannot unwind from the hook in " + reg->name +
+             " to its caller (no unwind information?); the call ran for real. "
+             "Build the code under test with -fasynchronous-unwind-tables";
+    });
     return;
   }
   if (!mockitnow_cyg_stack_args) {

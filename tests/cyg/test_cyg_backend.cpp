@@ -9,6 +9,7 @@
 // the behaviour of the build it is in: the capability, or the expected error.
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "cut/cyg_cut.h"
 #include "test_support.h"
@@ -267,6 +268,28 @@ TEST(CygOriginal, UnregisteredFunctionsRunForReal) {
   EXPECT_EQ(CygCallers::Add(1, 2), 3);
   EXPECT_EQ(CygCallers::Scale(2.0), 6.0);
   EXPECT_EQ(CygCallers::AnswerThenAdd(), 3);
+}
+
+TEST(CygThreads, InterceptAllThreads) {
+  MockItNow::Mocker mocker;
+  auto reg = REGISTER(Cyg::Answer).DefaultReturn(8);
+  mocker.InterceptAllThreads(true);
+  int seen = 0;
+  std::thread t([&] { seen = CygCallers::AnswerTwice(); });
+  t.join();
+  mocker.InterceptAllThreads(false);
+  EXPECT_EQ(seen, 16);
+  EXPECT_EQ(reg.CallCount(), 2u);
+}
+
+TEST(CygThreads, OtherThreadsRunForRealByDefault) {
+  MockItNow::Mocker mocker;
+  REGISTER(Cyg::Answer).DefaultReturn(8);
+  int seen = 0;
+  std::thread t([&] { seen = CygCallers::AnswerTwice(); });
+  t.join();
+  EXPECT_EQ(seen, 84);
+  EXPECT_EQ(CygCallers::AnswerTwice(), 16);
 }
 
 // ---- members ---------------------------------------------------------------------
