@@ -1,5 +1,6 @@
 # mockitnow_instrument(<target> [PATCHABLE]): build <target>'s own sources
-# with the hook MockItNow needs at the entry of every function.
+# with the hook MockItNow needs at the entry of every function: -pg -mfentry,
+# or -finstrument-functions when MOCKITNOW_BACKEND is instrument-functions.
 #
 # Default: -pg -mfentry, every function starts with `call __fentry__` (about
 # one extra call and a byte test per call while nothing is mocked).
@@ -28,10 +29,22 @@ function(mockitnow_instrument target)
     message(FATAL_ERROR "mockitnow_instrument: ${CMAKE_CXX_COMPILER_ID} is not supported "
                         "(GCC or Clang with -pg -mfentry are)")
   endif()
-  if(MIN_PATCHABLE)
-    set(_flags -fpatchable-function-entry=5)
+  if(NOT DEFINED MOCKITNOW_BACKEND OR MOCKITNOW_BACKEND STREQUAL "fentry")
+    if(MIN_PATCHABLE)
+      set(_flags -fpatchable-function-entry=5)
+    else()
+      set(_flags -pg -mfentry)
+    endif()
+  elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+    if(MIN_PATCHABLE)
+      message(FATAL_ERROR "mockitnow_instrument(${target} PATCHABLE): patchable pads need "
+                          "MOCKITNOW_BACKEND=fentry")
+    endif()
+    # The hook runs after the prologue; MockItNow unwinds from it to the
+    # caller with the unwind tables, so they must be complete (asynchronous).
+    set(_flags -finstrument-functions -fasynchronous-unwind-tables)
   else()
-    set(_flags -pg -mfentry)
+    message(FATAL_ERROR "mockitnow_instrument: unknown MOCKITNOW_BACKEND '${MOCKITNOW_BACKEND}'")
   endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # Identical code folding would make two functions one, so mocking one
@@ -39,7 +52,8 @@ function(mockitnow_instrument target)
     list(APPEND _flags -fno-ipa-icf)
   endif()
   list(APPEND _flags -fno-lto)
-  if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT MIN_PATCHABLE)
+  if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+     NOT MIN_PATCHABLE AND NOT MOCKITNOW_BACKEND STREQUAL "instrument-functions")
     # gcc: "-mfentry isn't supported for 32-bit in combination with -fpic".
     list(APPEND _flags -fno-pie -fno-pic)
     set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE OFF)

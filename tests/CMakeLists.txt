@@ -1,6 +1,13 @@
 # MockItNow's test suite: GoogleTest executables, one per component, over
 # code under test ("cut") built with mockitnow_instrument().
 
+# The backend comparison suite (both backends); with instrument-functions it
+# is the only one.
+add_subdirectory(cyg)
+if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+  return()
+endif()
+
 # The code under test, instrumented, in its own translation units so the
 # optimiser cannot see through the functions the tests mock.
 add_compile_options(-Wall -Wextra)

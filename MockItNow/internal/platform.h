@@ -18,6 +18,10 @@
 //      `pad` is set and `ArmPad()` turns it into `call __fentry__`.
 //   4. `ArmPad()` / `DisarmPad()`: patch a pad into the hook call and back
 //      (reference-counted; the NOPs return when the last user disarms).
+//   5. `RefuseSignature()`: why the backend cannot mock a signature, or "".
+// The instrument-functions backend (platform/x86/cyg-x86.cpp) replaces 1, 3
+// and 5: its hook runs after the prologue, keys registrations by the
+// function's entry (site == entry) and call-through sets a one-shot bypass.
 // Everything else (matching, actions, reporting) is shared C++.
 #ifndef MOCKITNOW_INTERNAL_PLATFORM_H_
 #define MOCKITNOW_INTERNAL_PLATFORM_H_
@@ -65,6 +69,9 @@ bool ArmPad(const EntryInfo& info, std::string* error);
 void DisarmPad(const unsigned char* pad);
 // True if `pad` is currently patched by ArmPad().
 bool IsArmedPad(const unsigned char* pad);
+struct SignatureInfo;
+// Implemented by the backend: non-empty = this signature cannot be mocked.
+std::string RefuseSignature(const SignatureInfo& sig);
 
 // Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
 void PlatformInit();
