@@ -120,7 +120,12 @@ class TypedCallHandle : public CallHandle {
     if constexpr (!std::is_void_v<R>) {
       if (!e_) return *this;
       if (e_->ReturnType() != typeid(TypeTag<R>)) {
-        e_->SetReturnErased(std::any(internal::Decay<V>(std::forward<V>(value))));
+        // Only copyable values fit in std::any; arrays (string literals) decay.
+        using D = std::decay_t<V>;
+        if constexpr (std::is_copy_constructible_v<D>)
+          e_->SetReturnErased(std::any(D(std::forward<V>(value))));
+        else
+          e_->SetReturnErased(std::any());
         return *this;
       }
       static_cast<internal::ReturnHolder<R>*>(e_->ReturnHolder())
