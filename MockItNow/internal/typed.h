@@ -354,14 +354,18 @@ class TypedExpectation : public ExpectationBase {
     min = max = n;
     return *this;
   }
+  // AtLeast(n): no upper bound; AtMost(n): zero calls are fine. Combined,
+  // AtLeast(a).AtMost(b) means a..b in either order.
   TypedExpectation& AtLeast(unsigned n) {
     min = n;
-    if (max < n) max = ~0u;
+    if (!at_most_) max = ~0u;
+    at_least_ = true;
     return *this;
   }
   TypedExpectation& AtMost(unsigned n) {
     max = n;
-    if (min > n) min = n;
+    if (!at_least_ || min > n) min = at_least_ ? n : 0;
+    at_most_ = true;
     return *this;
   }
   TypedExpectation& AnyNumber() {
@@ -725,6 +729,7 @@ class TypedExpectation : public ExpectationBase {
   std::vector<std::function<void(ArgsRef&)>> outs_;
   std::function<R(ArgsRef&)> invoke_;
   bool capture_ = false;
+  bool at_least_ = false, at_most_ = false;
   std::vector<Captured> captured_;
 };
 
