@@ -18,20 +18,69 @@ target_include_directories(mockitnow_cut_plain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 set(MOCKITNOW_TEST_LIBS mockitnow_cut mockitnow_cut_plain)
 
 # One executable per component. Extra code under test for a component goes
-# in cut/<component>*.cpp and is listed in MOCKITNOW_CUT_<component>.
+# in cut/<component>*.cpp and is listed in MOCKITNOW_CUT_<component> (an
+# instrumented static library of its own); extra test sources in
+# MOCKITNOW_SRCS_<component>; extra libraries in MOCKITNOW_LIBS_<component>.
 set(MOCKITNOW_TESTS
   record_replay
   messages
   misuse
   gtest_order
+  functions
+  members
+  returns
+  params
+  direct_api
+  spy
+  exceptions
+  threads
+  multi_tu
 )
+set(MOCKITNOW_SRCS_gtest_order test_gtest_order_b.cpp)
+
+# --- functions: another TU, a static library and a shared library ----------
+# Linked straight into the test executable, instrumented per source file.
+set(MOCKITNOW_SRCS_functions cut/functions_tu.cpp)
+set_source_files_properties(cut/functions_tu.cpp PROPERTIES
+  COMPILE_OPTIONS "-pg;-mfentry;-fno-lto")
+set(MOCKITNOW_CUT_functions cut/functions_static.cpp cut/functions_callers.cpp
+                            cut/functions_same_tu.cpp)
+# The code under test as a shared library: its hook calls go through its
+# PLT/GOT to __fentry__, which the executable must define and export.
+add_library(mockitnow_cut_shared SHARED cut/functions_shared.cpp
+                                        cut/functions_shared_callers.cpp)
+target_include_directories(mockitnow_cut_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_instrument(mockitnow_cut_shared)
+# Bind its GOT at load time, so a PLT stub can be followed at registration.
+target_link_options(mockitnow_cut_shared PRIVATE "LINKER:-z,now")
+set(MOCKITNOW_LIBS_functions mockitnow_cut_shared)
+
+set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
+set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
+set(MOCKITNOW_CUT_params cut/params.cpp cut/params_callers.cpp)
+set(MOCKITNOW_CUT_direct_api cut/direct_api.cpp cut/direct_api_callers.cpp)
+set(MOCKITNOW_CUT_spy cut/spy.cpp cut/spy_callers.cpp)
+set(MOCKITNOW_CUT_exceptions cut/exceptions.cpp cut/exceptions_callers.cpp
+                             cut/exceptions_same_tu.cpp)
+set(MOCKITNOW_CUT_threads cut/threads.cpp cut/threads_callers.cpp)
+set(MOCKITNOW_SRCS_multi_tu test_multi_tu_b.cpp)
+set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
+
 foreach(t IN LISTS MOCKITNOW_TESTS)
-  set(_srcs test_${t}.cpp)
-  if(t STREQUAL "gtest_order")
-    list(APPEND _srcs test_gtest_order_b.cpp)
+  set(_libs ${MOCKITNOW_TEST_LIBS})
+  if(MOCKITNOW_CUT_${t})
+    add_library(mockitnow_cut_${t} STATIC ${MOCKITNOW_CUT_${t}})
+    target_include_directories(mockitnow_cut_${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    mockitnow_instrument(mockitnow_cut_${t})
+    list(APPEND _libs mockitnow_cut_${t})
   endif()
-  mockitnow_add_gtest(test_${t} SOURCES ${_srcs} LIBS ${MOCKITNOW_TEST_LIBS})
+  mockitnow_add_gtest(test_${t} SOURCES test_${t}.cpp ${MOCKITNOW_SRCS_${t}}
+                      LIBS ${_libs} ${MOCKITNOW_LIBS_${t}})
 endforeach()
+
+# REGISTER(Class::VirtualMethod) finds the vtable with dlsym: the
+# executable's symbols must be in its dynamic symbol table.
+set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)
 
 # Without a harness a failure goes to stderr and the process exits non-zero.
 add_executable(no_harness no_harness.cpp)
