@@ -1,0 +1,184 @@
+// Exceptions thrown by mocks reach the caller's catch through several
+// instrumented frames (running their destructors), at -O0 and -O2.
+#include <stdexcept>
+#include <string>
+
+#include "cut/exceptions.h"
+#include "test_support.h"
+
+using mockitnow_test::CollectFailures;
+using Kind = MockItNow::Failure::Kind;
+
+namespace {
+bool Contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+}  // namespace
+
+TEST(Exceptions, RecordedThrowReachesTheTestThroughThreeFrames) {
+  MockItNow::Mocker mocker;
+  REGISTER(Exc::Leaf);
+  RECORD { EXPECT_THROW(Exc::Leaf(5), std::runtime_error("from the mock")); }
+  const int unwound = Exc::g_unwound;
+  REPLAY {
+    try {
+      ExcCallers::Level3(5);
+      ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "from the mock");
+    }
+  }
+  EXPECT_EQ(Exc::g_unwound - unwound, 3);  // every frame's destructor ran
+}
+
+TEST(Exceptions, CaughtByAnInstrumentedFrameInBetween) {
+  MockItNow::Mocker mocker;
+  REGISTER(Exc::Leaf);
+  RECORD { EXPECT_THROW(Exc::Leaf(1), std::logic_error("caught below")); }
+  const int unwound = Exc::g_unwound;
+  REPLAY { EXPECT_EQ(ExcCallers::Level2Catching(1), -1); }
+  EXPECT_EQ(Exc::g_unwound - unwound, 2);
+}
+
+TEST(Exceptions, ExceptionTypeNotDerivedFromStdException) {
+  MockItNow::Mocker mocker;
+  REGISTER(Exc::Leaf);
+  RECORD { EXPECT_THROW(Exc::Leaf(2), (Exc::DiskFull{28, "/var"})); }
+  REPLAY {
+    try {
+      ExcCallers::Level3(2);
+      ADD_FAILURE() << "no exception";
+    } catch (const Exc::DiskFull& e) {
+      EXPECT_EQ(e.code, 28);
+      EXPECT_EQ(e.where, "/var");
+    }
+  }
+}
+
+TEST(Exceptions, DirectApiThrow) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Exc::Leaf).With(3).Throw(std::out_of_range("direct"));
+  EXPECT_THROW(ExcCallers::Level3(3), std::out_of_range);
+}
+
+TEST(Exceptions, DefaultThrowOnEveryCall) {
+  MockItNow::Mocker mocker;
+  REGISTER(Exc::Leaf).DefaultThrow(std::overflow_error("always"));
+  RECORD {}
+  REPLAY {
+    for (int i = 0; i < 100; ++i) EXPECT_THROW(ExcCallers::Level3(i), std::overflow_error);
+  }
+  EXPECT_EQ(mocker.CallCount(&Exc::Leaf), 100u);
+}
+
+TEST(Exceptions, ThrowFromAMemberFunction) {
+  MockItNow::Mocker mocker;
+  REGISTER(Exc::Conn::Send);
+  Exc::Conn conn;
+  RECORD { EXPECT_THROW(conn.Send("ping"), std::runtime_error("link down")); }
+  const int unwound = Exc::g_unwound;
+  REPLAY { EXPECT_THROW(ExcCallers::SendChain(conn), std::runtime_error); }
+  EXPECT_EQ(Exc::g_unwound - unwound, 1);
+}
+
+TEST(Exceptions, ThrowFromAFunctionReturningThroughSret) {
+  MockItNow::Mocker mocker;
+  REGISTER(Exc::MakeReport);
+  RECORD { EXPECT_THROW(Exc::MakeReport(4), std::runtime_error("no report")); }
+  REPLAY { EXPECT_THROW(ExcCallers::ReportChain(4), std::runtime_error); }
+}
+
+TEST(Exceptions, ThrowFromAVoidFunction) {
+  MockItNow::Mocker mocker;
+  REGISTER(Exc::VoidLeaf);
+  // Braces: `std::bad_alloc()` would parse as a (function) type, Google Test's form.
+  RECORD { EXPECT_THROW(Exc::VoidLeaf(9), std::bad_alloc{}); }
+  REPLAY { EXPECT_THROW(ExcCallers::VoidChain(9), std::bad_alloc); }
+}
+
+TEST(Exceptions, InvokeThatThrows) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(Exc::Leaf).Invoke([](int x) -> int {
+    throw std::length_error("invoked " + std::to_string(x));
+  });
+  try {
+    ExcCallers::Level3(6);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::length_error& e) {
+    EXPECT_STREQ(e.what(), "invoked 6");
+  }
+}
+
+TEST(Exceptions, TheOriginalsExceptionPassesThroughCallThrough) {
+  MockItNow::Mocker mocker;
+  REGISTER(Exc::Leaf);
+  RECORD { EXPECT_CALL_THROUGH(Exc::Leaf(-4)); }
+  REPLAY {
+    try {
+      ExcCallers::Level3(-4);
+      ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_STREQ(e.what(), "negative -4");
+    }
+  }
+}
+
+TEST(Exceptions, TheMockerKeepsWorkingAfterAThrow) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Exc::Leaf);
+    RECORD {
+      EXPECT_THROW(Exc::Leaf(1), std::runtime_error("first"));
+      EXPECT_RETURN(Exc::Leaf(2), 20);
+    }
+    REPLAY {
+      EXPECT_THROW(ExcCallers::Level3(1), std::runtime_error);
+      EXPECT_EQ(ExcCallers::Level3(2), 23);
+    }
+  }
+  EXPECT_TRUE(c.failures.empty()) << c.All();
+}
+
+TEST(Exceptions, EscapingTheReplayBlockIsNotAFailure) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Exc::Leaf);
+    RECORD { EXPECT_THROW(Exc::Leaf(1), std::runtime_error("escape")); }
+    try {
+      REPLAY { ExcCallers::Level3(1); }
+      ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error&) {
+    }
+  }
+  EXPECT_TRUE(c.failures.empty()) << c.All();
+}
+
+TEST(Exceptions, NoexceptFunctionRefusesAThrowButReturnsMockedValues) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Exc::Calm);
+    RECORD {
+      EXPECT_THROW(Exc::Calm(1), std::runtime_error("would terminate"));
+      EXPECT_RETURN(Exc::Calm(2), 50);
+    }
+    REPLAY {
+      EXPECT_EQ(ExcCallers::CalmChain(1), 0);  // the refused throw: default value
+      EXPECT_EQ(ExcCallers::CalmChain(2), 100);
+    }
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_EQ(c.failures[0].kind, Kind::kUsage);
+  EXPECT_TRUE(Contains(c.failures[0].message, "is noexcept")) << c.All();
+}
+
+TEST(Exceptions, SameTuMockableCalleeThrowsThroughItsCaller) {
+  MockItNow::Mocker mocker;
+  REGISTER(ExcSameTu::Probe).DefaultThrow(std::runtime_error("same TU"));
+  const int unwound = Exc::g_unwound;
+  RECORD {}
+  REPLAY { EXPECT_THROW(ExcSameTu::ProbeCaller(1), std::runtime_error); }
+  EXPECT_EQ(Exc::g_unwound - unwound, 1);
+}
