@@ -635,6 +635,9 @@ class TypedExpectation : public ExpectationBase {
           }
           *p = v;
         } else {
+          (void)reg;  // only the pointer case reports a null
+          (void)index;
+          (void)this;
           std::get<I + kSelf>(a) = v;
         }
       });
