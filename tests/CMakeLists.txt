@@ -35,6 +35,7 @@ set(MOCKITNOW_TESTS
   exceptions
   threads
   multi_tu
+  plugin
 )
 set(MOCKITNOW_SRCS_gtest_order test_gtest_order_b.cpp)
 
@@ -53,7 +54,15 @@ target_include_directories(mockitnow_cut_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 mockitnow_instrument(mockitnow_cut_shared)
 # Bind its GOT at load time, so a PLT stub can be followed at registration.
 target_link_options(mockitnow_cut_shared PRIVATE "LINKER:-z,now")
-set(MOCKITNOW_LIBS_functions mockitnow_cut_shared)
+set(MOCKITNOW_LIBS_functions mockitnow_cut_shared ${CMAKE_DL_LIBS})
+# A plugin that is only dlopen()ed, not on the executable's link line.
+# test_plugin needs no ENABLE_EXPORTS (ld exports the executable's
+# __fentry__ because libc.so defines one); test_plugin_hidden hides it with
+# --exclude-libs,ALL and must get a clear error.
+add_library(mockitnow_cut_plugin MODULE cut/plugin.cpp)
+mockitnow_instrument(mockitnow_cut_plugin)
+target_link_options(mockitnow_cut_plugin PRIVATE "LINKER:-z,now")
+set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
 
 set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
 set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
@@ -81,6 +90,14 @@ endforeach()
 # REGISTER(Class::VirtualMethod) finds the vtable with dlsym: the
 # executable's symbols must be in its dynamic symbol table.
 set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)
+mockitnow_add_gtest(test_plugin_hidden SOURCES test_plugin_hidden.cpp
+                    LIBS ${CMAKE_DL_LIBS})
+target_link_options(test_plugin_hidden PRIVATE "LINKER:--exclude-libs,ALL")
+foreach(t test_plugin test_plugin_hidden)
+  add_dependencies(${t} mockitnow_cut_plugin)
+  target_compile_definitions(${t} PRIVATE
+    MOCKITNOW_PLUGIN_PATH="$<TARGET_FILE:mockitnow_cut_plugin>")
+endforeach()
 
 # Without a harness a failure goes to stderr and the process exits non-zero.
 add_executable(no_harness no_harness.cpp)

@@ -178,3 +178,4 @@ TEST(FunctionsSameTu, MockableCalleeIsMockedFromItsOwnTu) {
   REPLAY { EXPECT_EQ(SameTu::MockablePlusOne(), 8); }
   EXPECT_EQ(mockable.CallCount(), 1u);
 }
+
