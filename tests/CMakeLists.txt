@@ -36,6 +36,7 @@ set(MOCKITNOW_TESTS
   threads
   multi_tu
   plugin
+  nopie
 )
 set(MOCKITNOW_SRCS_gtest_order test_gtest_order_b.cpp)
 
@@ -63,6 +64,8 @@ add_library(mockitnow_cut_plugin MODULE cut/plugin.cpp)
 mockitnow_instrument(mockitnow_cut_plugin)
 target_link_options(mockitnow_cut_plugin PRIVATE "LINKER:-z,now")
 set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
+# The shared library again, from a non-PIE executable (see test_nopie.cpp).
+set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)
 
 set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
 set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
@@ -93,6 +96,9 @@ set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)
 mockitnow_add_gtest(test_plugin_hidden SOURCES test_plugin_hidden.cpp
                     LIBS ${CMAKE_DL_LIBS})
 target_link_options(test_plugin_hidden PRIVATE "LINKER:--exclude-libs,ALL")
+set_target_properties(test_nopie PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+target_compile_options(test_nopie PRIVATE -fno-pie)
+target_link_options(test_nopie PRIVATE -no-pie)
 foreach(t test_plugin test_plugin_hidden)
   add_dependencies(${t} mockitnow_cut_plugin)
   target_compile_definitions(${t} PRIVATE
