@@ -33,6 +33,11 @@ function(mockitnow_instrument target)
     set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE OFF)
   endif()
   target_compile_options(${target} ${_scope} $<$<COMPILE_LANGUAGE:C,CXX>:${_flags}>)
+  if(_type STREQUAL "SHARED_LIBRARY" OR _type STREQUAL "MODULE_LIBRARY")
+    # Bind the library's PLT at load time: clang's hook call goes through
+    # __fentry__@plt, and registration must see where that slot leads.
+    target_link_options(${target} PRIVATE "LINKER:-z,now")
+  endif()
   set_property(TARGET ${target} PROPERTY INTERPROCEDURAL_OPTIMIZATION OFF)
   set_property(TARGET ${target} APPEND PROPERTY MOCKITNOW_INSTRUMENTED ON)
 endfunction()

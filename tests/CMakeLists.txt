@@ -53,8 +53,6 @@ add_library(mockitnow_cut_shared SHARED cut/functions_shared.cpp
                                         cut/functions_shared_callers.cpp)
 target_include_directories(mockitnow_cut_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 mockitnow_instrument(mockitnow_cut_shared)
-# Bind its GOT at load time, so a PLT stub can be followed at registration.
-target_link_options(mockitnow_cut_shared PRIVATE "LINKER:-z,now")
 set(MOCKITNOW_LIBS_functions mockitnow_cut_shared ${CMAKE_DL_LIBS})
 # A plugin that is only dlopen()ed, not on the executable's link line.
 # test_plugin needs no ENABLE_EXPORTS (ld exports the executable's
@@ -62,7 +60,6 @@ set(MOCKITNOW_LIBS_functions mockitnow_cut_shared ${CMAKE_DL_LIBS})
 # --exclude-libs,ALL and must get a clear error.
 add_library(mockitnow_cut_plugin MODULE cut/plugin.cpp)
 mockitnow_instrument(mockitnow_cut_plugin)
-target_link_options(mockitnow_cut_plugin PRIVATE "LINKER:-z,now")
 set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
 # The shared library again, from a non-PIE executable (see test_nopie.cpp).
 set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)

@@ -64,6 +64,19 @@ const Byte* FollowPlt(const Byte* p) {
   return p;
 }
 
+// A lazily bound PLT entry (no -z now) whose GOT slot still points back into
+// the stub, at its "push; jmp resolver" tail: its destination is not known yet.
+bool IsUnboundPlt(const Byte* p) {
+  const Byte* q = SkipEndbr(p);
+  if (q[0] == 0xf2) ++q;  // bnd
+  if (!(q[0] == 0xff && q[1] == 0x25)) return false;
+  const Byte* slot = k64 ? q + 6 + Rel32(q + 2)
+                         : reinterpret_cast<const Byte*>(static_cast<std::uintptr_t>(
+                               static_cast<std::uint32_t>(Rel32(q + 2))));
+  const Byte* v = LoadPointer(slot);
+  return v > q && v <= q + 16;
+}
+
 std::string Hex(const void* p) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%p", p);
@@ -115,8 +128,17 @@ EntryInfo DecodeEntry(const void* fn) {
                  "function outside the test's translation unit";
     return info;
   }
+  const bool unbound = IsUnboundPlt(target);
   target = FollowPlt(target);
   const Byte* hook = FollowPlt(reinterpret_cast<const Byte*>(&__fentry__));
+  if (target != hook && unbound) {
+    info.entry = entry;
+    info.error = "its hook call goes through a PLT entry that is not bound yet "
+                 "(lazy binding), so where it leads is unknown: link the shared "
+                 "library with -z now (mockitnow_instrument() does for SHARED and "
+                 "MODULE targets)";
+    return info;
+  }
   if (target != hook) {
     info.entry = entry;
     info.error = "its entry calls " + Hex(target) +
