@@ -58,7 +58,7 @@ set(MOCKITNOW_LIBS_functions mockitnow_cut_shared ${CMAKE_DL_LIBS})
 # test_plugin needs no ENABLE_EXPORTS (ld exports the executable's
 # __fentry__ because libc.so defines one); test_plugin_hidden hides it with
 # --exclude-libs,ALL and must get a clear error.
-add_library(mockitnow_cut_plugin MODULE cut/plugin.cpp)
+add_library(mockitnow_cut_plugin MODULE cut/plugin.cpp cut/plugin_callers.cpp)
 mockitnow_instrument(mockitnow_cut_plugin)
 set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
 # The shared library again, from a non-PIE executable (see test_nopie.cpp).
