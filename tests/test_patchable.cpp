@@ -1,7 +1,7 @@
 // Patchable entries (mockitnow_instrument(<target> PATCHABLE)): the NOP pad
 // becomes a call to the hook while a function is registered and is restored
-// when the Mocker ends. Meaningful only with MOCKITNOW_PATCHABLE_TESTS=ON;
-// skipped otherwise.
+// when the Mocker ends. test_patchable always links a PATCHABLE build of the
+// code under test (tests/CMakeLists.txt).
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
@@ -31,7 +31,7 @@ bool IsNopPad(const unsigned char* p) {
 
 TEST(Patchable, PadIsPatchedWhileRegisteredAndRestoredAfter) {
   const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Twice));
-  if (!IsNopPad(pad)) GTEST_SKIP() << "code under test is not built PATCHABLE";
+  ASSERT_TRUE(IsNopPad(pad)) << "code under test is not built PATCHABLE";
   unsigned char before[5];
   std::memcpy(before, pad, 5);
   {
@@ -60,7 +60,7 @@ TEST(Patchable, PadIsPatchedWhileRegisteredAndRestoredAfter) {
 
 TEST(Patchable, UnregisteredFunctionsKeepTheirNops) {
   const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
-  if (!IsNopPad(pad)) GTEST_SKIP() << "code under test is not built PATCHABLE";
+  ASSERT_TRUE(IsNopPad(pad)) << "code under test is not built PATCHABLE";
   MockItNow::Mocker mocker;
   REGISTER(Basics::Twice);
   EXPECT_TRUE(IsNopPad(pad));
@@ -71,7 +71,7 @@ TEST(Patchable, UnregisteredFunctionsKeepTheirNops) {
 
 TEST(Patchable, CallThroughRunsTheBodyPastThePad) {
   const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Twice));
-  if (!IsNopPad(pad)) GTEST_SKIP() << "code under test is not built PATCHABLE";
+  ASSERT_TRUE(IsNopPad(pad)) << "code under test is not built PATCHABLE";
   MockItNow::Mocker mocker;
   REGISTER(Basics::Twice).DefaultCallOriginal();
   EXPECT_EQ(Basics::Twice(21), 42);
@@ -81,9 +81,20 @@ TEST(Patchable, CallThroughRunsTheBodyPastThePad) {
 // clang's pad is one instruction, patched with one atomic store: another
 // thread may run the function while it is patched and restored. (gcc's five
 // 1-byte NOPs are not safe for this; see docs/performance.md.)
+#if !defined(__clang__)
+// gcc pads with five 1-byte NOPs: patching them while another thread runs the
+// function is unsafe, which is why the threading rule exists (and no
+// concurrent test is run for gcc). Pin the pad form the rule is about.
+TEST(Patchable, GccPadIsFiveOneByteNops) {
+  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
+  const unsigned char five_nops[5] = {0x90, 0x90, 0x90, 0x90, 0x90};
+  EXPECT_EQ(std::memcmp(pad, five_nops, 5), 0);
+}
+#else
 TEST(Patchable, SingleNopPadCanBePatchedWhileAnotherThreadRunsIt) {
   const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
-  if (!IsNopPad(pad) || pad[0] != 0x0f) GTEST_SKIP() << "needs clang's 5-byte NOP pad";
+  ASSERT_TRUE(IsNopPad(pad));
+  ASSERT_EQ(pad[0], 0x0f) << "clang's pad is one 5-byte NOP";
   std::atomic<bool> stop{false};
   std::atomic<long> wrong{0}, calls{0};
   std::thread other([&] {
@@ -103,3 +114,4 @@ TEST(Patchable, SingleNopPadCanBePatchedWhileAnotherThreadRunsIt) {
   EXPECT_EQ(wrong.load(), 0);
   EXPECT_GT(calls.load(), 0);
 }
+#endif  // __clang__
