@@ -131,10 +131,12 @@ class TypedCallHandle : public CallHandle {
 };
 
 // Returned by Register: sets what unexpected calls of the function do.
+// (Templates on F also take F's calling convention, defaulted, only so that it
+// is mangled: see internal/callconv.h.)
 //
 //   REGISTER(Clock::Now).DefaultReturn(1000);   // any call returns 1000
 //   REGISTER(Log::Write).DefaultCallOriginal();  // calls run for real
-template <class F>
+template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
 class Registered {
  public:
   using Tr = internal::FnTraits<F>;
@@ -184,7 +186,7 @@ class Registered {
 //   RunCheckout();
 //   ASSERT_EQ(spy.CallCount(), 1u);
 //   EXPECT_EQ(spy.Arg<0>(0), "checkout");
-template <class F>
+template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
 class Spy {
  public:
   using E = typename internal::FnTraits<F>::T::E;
@@ -221,7 +223,7 @@ class Mocker {
   // mocking. Throws UsageError if the function has no hook at its entry.
   //
   //   mocker.Register(&Config::Load, "Config::Load");
-  template <class F>
+  template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
   Registered<F> Register(F fn, const char* name = nullptr,
                          const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
     CheckSupported<F>();
@@ -235,7 +237,7 @@ class Mocker {
   //
   //   FileStore store;
   //   mocker.RegisterVirtual(store, &FileStore::Save, "FileStore::Save");
-  template <class C, class F>
+  template <class C, class F, internal::CallConv = internal::FnTraits<F>::kConv>
   Registered<F> RegisterVirtual(const C& object, F fn, const char* name = nullptr,
                                 const char* file = __builtin_FILE(),
                                 int line = __builtin_LINE()) {
@@ -250,7 +252,7 @@ class Mocker {
   // Direct expectation (Google Mock style); registers `fn` if needed.
   //
   //   mocker.Expect(&Config::Load, "Config::Load").With("app.cfg").Return(7);
-  template <class F>
+  template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
   typename internal::FnTraits<F>::T::E& Expect(F fn, const char* name = nullptr,
                                                const char* file = __builtin_FILE(),
                                                int line = __builtin_LINE()) {
@@ -265,7 +267,7 @@ class Mocker {
   }
 
   // A spy: calls the original and keeps the arguments of every call.
-  template <class F>
+  template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
   Spy<F> MakeSpy(F fn, const char* name = nullptr, const char* file = __builtin_FILE(),
                  int line = __builtin_LINE()) {
     auto& e = Expect(fn, name, file, line);
@@ -303,14 +305,14 @@ class Mocker {
                   "functions cannot be mocked; pass a function or member "
                   "function pointer)");
   }
-  template <class F>
+  template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
   internal::Registration* RegisterCode(const void* code, const char* name,
                                        const char* file, int line,
                                        const std::string& error, bool reuse) {
     return s_->RegisterChecked(code, name, internal::MakeSignatureInfo<F>(), file,
                                line, error, reuse);
   }
-  template <class F>
+  template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
   internal::Registration* Reuse(F fn, const char* name, const char* file, int line) {
     std::string error;
     const void* code = internal::CodeAddress(fn, nullptr, &error);

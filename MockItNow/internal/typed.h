@@ -23,6 +23,7 @@
 #include <variant>
 #include <vector>
 
+#include "MockItNow/internal/callconv.h"
 #include "MockItNow/internal/core.h"
 #include "MockItNow/internal/printer.h"
 
@@ -283,7 +284,8 @@ bool AnyToArithmetic(const std::any& a, T* out) {
 }
 
 // An expectation for one signature. M: the first parameter is `this`.
-template <bool M, class R, class... P>
+// C: the calling convention (call-through calls the body with it).
+template <CallConv C, bool M, class R, class... P>
 class TypedExpectation : public ExpectationBase {
  public:
   using ArgsRef = std::tuple<std::remove_reference_t<P>&...>;
@@ -525,7 +527,7 @@ class TypedExpectation : public ExpectationBase {
   }
 
   static R CallThrough(Registration* reg, ArgsRef& args) {
-    using Fn = R (*)(P...);
+    using Fn = typename ConvFn<C, R, P...>::type;
     Fn body = reinterpret_cast<Fn>(const_cast<unsigned char*>(reg->site));
     UnguardScope unguard;
     return std::apply([&](auto&... a) -> R { return body(static_cast<P&&>(a)...); },
@@ -727,16 +729,17 @@ class TypedExpectation : public ExpectationBase {
   std::vector<Captured> captured_;
 };
 
-// The function the thunk jumps to: same signature as the mocked function.
-template <bool M, class R, class... P>
-struct Trampoline {
-  using E = TypedExpectation<M, R, P...>;
+// The function the thunk jumps to, Call (from ConvEntry): same signature and
+// calling convention as the mocked function.
+template <CallConv C, bool M, class R, class... P>
+struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
+  using E = TypedExpectation<C, M, R, P...>;
 
-  static R Call(P... p) {
+  static Registration* TakeCurrent() {
     ThreadState& ts = TS();
     Registration* reg = ts.current;
     ts.current = nullptr;
-    return Handle(reg, p...);
+    return reg;
   }
 
   static R Handle(Registration* reg, std::remove_reference_t<P>&... p) {
@@ -762,53 +765,70 @@ struct Trampoline {
 template <class F>
 struct FnTraits {
   static constexpr bool kSupported = false;
+  static constexpr CallConv kConv = CallConv::kDefault;
 };
 
-#define MOCKITNOW_FREE_TRAITS_(NOEXCEPT, IS_NOEXCEPT)                        \
+#define MOCKITNOW_FREE_TRAITS_(CONV, ATTR, NOEXCEPT, IS_NOEXCEPT)            \
   template <class R, class... A>                                             \
-  struct FnTraits<R (*)(A...) NOEXCEPT> {                                    \
+  struct FnTraits<R(ATTR*)(A...) NOEXCEPT> {                                 \
     static constexpr bool kSupported = true;                                 \
+    static constexpr CallConv kConv = CallConv::CONV;                        \
     static constexpr bool kMember = false;                                   \
     static constexpr bool kNoexcept = IS_NOEXCEPT;                           \
     static constexpr bool kConst = false;                                    \
     using Class = void;                                                      \
     using Ret = R;                                                           \
     using UserSig = R(A...);                                                 \
-    using T = Trampoline<false, R, A...>;                                    \
+    using T = Trampoline<CallConv::CONV, false, R, A...>;                    \
     static constexpr std::size_t kArity = sizeof...(A);                      \
-  };                                                                         \
-  template <class R, class... A>                                             \
-  struct FnTraits<R (*)(A..., ...) NOEXCEPT> {                               \
-    static constexpr bool kSupported = false;                                \
-    static constexpr bool kVariadic = true;                                  \
   };
-MOCKITNOW_FREE_TRAITS_(, false)
-MOCKITNOW_FREE_TRAITS_(noexcept, true)
+#define MOCKITNOW_FREE_TRAITS_ALL_(CONV, ATTR)                               \
+  MOCKITNOW_FREE_TRAITS_(CONV, ATTR, , false)                                \
+  MOCKITNOW_FREE_TRAITS_(CONV, ATTR, noexcept, true)
+MOCKITNOW_FREE_TRAITS_ALL_(kDefault, )
+MOCKITNOW_FOR_EACH_CALLCONV_(MOCKITNOW_FREE_TRAITS_ALL_)
+#undef MOCKITNOW_FREE_TRAITS_ALL_
 #undef MOCKITNOW_FREE_TRAITS_
 
-#define MOCKITNOW_MEMBER_TRAITS_(QUALS, CONSTNESS, IS_CONST, IS_NOEXCEPT)    \
+// Variadic functions cannot be mocked (clang drops fastcall/stdcall on them).
+template <class R, class... A>
+struct FnTraits<R (*)(A..., ...)> : FnTraits<void> {
+  static constexpr bool kVariadic = true;
+};
+template <class R, class... A>
+struct FnTraits<R (*)(A..., ...) noexcept> : FnTraits<void> {
+  static constexpr bool kVariadic = true;
+};
+
+#define MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, QUALS, CONSTNESS, IS_CONST,    \
+                                 IS_NOEXCEPT)                                \
   template <class R, class C, class... A>                                    \
-  struct FnTraits<R (C::*)(A...) QUALS> {                                    \
+  struct FnTraits<R (ATTR C::*)(A...) QUALS> {                               \
     static constexpr bool kSupported = true;                                 \
+    static constexpr CallConv kConv = CallConv::CONV;                        \
     static constexpr bool kMember = true;                                    \
     static constexpr bool kNoexcept = IS_NOEXCEPT;                           \
     static constexpr bool kConst = IS_CONST;                                 \
     using Class = C;                                                         \
     using Ret = R;                                                           \
     using UserSig = R(A...);                                                 \
-    using T = Trampoline<true, R, CONSTNESS C*, A...>;                       \
+    using T = Trampoline<CallConv::CONV, true, R, CONSTNESS C*, A...>;       \
     static constexpr std::size_t kArity = sizeof...(A);                      \
   };
-MOCKITNOW_MEMBER_TRAITS_(, , false, false)
-MOCKITNOW_MEMBER_TRAITS_(const, const, true, false)
-MOCKITNOW_MEMBER_TRAITS_(&, , false, false)
-MOCKITNOW_MEMBER_TRAITS_(const&, const, true, false)
-MOCKITNOW_MEMBER_TRAITS_(&&, , false, false)
-MOCKITNOW_MEMBER_TRAITS_(const&&, const, true, false)
-MOCKITNOW_MEMBER_TRAITS_(noexcept, , false, true)
-MOCKITNOW_MEMBER_TRAITS_(const noexcept, const, true, true)
-MOCKITNOW_MEMBER_TRAITS_(& noexcept, , false, true)
-MOCKITNOW_MEMBER_TRAITS_(const& noexcept, const, true, true)
+#define MOCKITNOW_MEMBER_TRAITS_ALL_(CONV, ATTR)                             \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, , , false, false)                     \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, const, const, true, false)            \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, &, , false, false)                    \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, const&, const, true, false)           \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, &&, , false, false)                   \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, const&&, const, true, false)          \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, noexcept, , false, true)              \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, const noexcept, const, true, true)    \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, & noexcept, , false, true)            \
+  MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, const& noexcept, const, true, true)
+MOCKITNOW_MEMBER_TRAITS_ALL_(kDefault, )
+MOCKITNOW_FOR_EACH_CALLCONV_(MOCKITNOW_MEMBER_TRAITS_ALL_)
+#undef MOCKITNOW_MEMBER_TRAITS_ALL_
 #undef MOCKITNOW_MEMBER_TRAITS_
 
 template <class F>
@@ -819,7 +839,9 @@ std::string PrettyParams() {
   return s;
 }
 
-template <class F>
+// CC is only there to be mangled: clang 14 gives regparm/thiscall and
+// default-convention instantiations the same symbol (see callconv.h).
+template <class F, CallConv CC = FnTraits<F>::kConv>
 SignatureInfo MakeSignatureInfo() {
   using Tr = FnTraits<F>;
   SignatureInfo info;

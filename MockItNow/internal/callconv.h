@@ -1,0 +1,74 @@
+// Calling conventions: the trampoline must be called exactly as the mocked
+// function is, so a function declared regparm, fastcall, stdcall or thiscall
+// gets a trampoline (and a call-through pointer) with the same attribute.
+//
+// How the attribute travels (measured with gcc 12 and clang 14, -m32):
+//  - both keep it in a deduced function-pointer type and select partial
+//    specializations on `R (__attribute__((fastcall)) *)(A...)` correctly;
+//  - clang 14 does NOT mangle regparm or thiscall (it does mangle fastcall
+//    and stdcall): `f<int(*)(int)>` and `f<int(__attribute__((regparm(3)))
+//    *)(int)>` get the same symbol, a compile error in one translation unit
+//    and a silent COMDAT merge across two. Every template whose code depends
+//    on the convention therefore also takes the convention as a non-type
+//    template argument (CallConv), which is mangled.
+// The attribute spelling exists once, in MOCKITNOW_FOR_EACH_CALLCONV_; the
+// default convention has no attribute. Users must not use this header.
+#ifndef MOCKITNOW_INTERNAL_CALLCONV_H_
+#define MOCKITNOW_INTERNAL_CALLCONV_H_
+
+namespace MockItNow {
+namespace internal {
+
+enum class CallConv {
+  kDefault,   // the platform's default (cdecl on i386, the only one on x86-64)
+  kRegparm1,  // __attribute__((regparm(1))): eax
+  kRegparm2,  // __attribute__((regparm(2))): eax, edx
+  kRegparm3,  // __attribute__((regparm(3))): eax, edx, ecx
+  kFastcall,  // __attribute__((fastcall)): ecx, edx; callee pops the rest
+  kStdcall,   // __attribute__((stdcall)): callee pops
+  kThiscall,  // __attribute__((thiscall)): ecx = first argument; callee pops
+};
+
+// X(NAME, ATTR) for every non-default convention of the target. x86-64
+// ignores these attributes (with a warning), so it has none.
+#if defined(__i386__)
+#define MOCKITNOW_FOR_EACH_CALLCONV_(X)           \
+  X(kRegparm1, __attribute__((regparm(1))))       \
+  X(kRegparm2, __attribute__((regparm(2))))       \
+  X(kRegparm3, __attribute__((regparm(3))))       \
+  X(kFastcall, __attribute__((fastcall)))         \
+  X(kStdcall, __attribute__((stdcall)))           \
+  X(kThiscall, __attribute__((thiscall)))
+#else
+#define MOCKITNOW_FOR_EACH_CALLCONV_(X)
+#endif
+
+// ConvFn<C, R, P...>::type: pointer to R(P...) called with convention C
+// (what call-through calls the body through).
+template <CallConv C, class R, class... P>
+struct ConvFn;
+
+// ConvEntry<C, Core, R, P...>::Call: the entry point the thunk jumps to, with
+// convention C; a CRTP base of the trampoline `Core`, which provides
+// `TakeCurrent()` and `Handle(Registration*, P&...)`. By reference: no
+// argument is copied on the way in.
+template <CallConv C, class Core, class R, class... P>
+struct ConvEntry;
+
+#define MOCKITNOW_CALLCONV_DEFS_(NAME, ATTR)                                 \
+  template <class R, class... P>                                             \
+  struct ConvFn<CallConv::NAME, R, P...> {                                   \
+    using type = R(ATTR*)(P...);                                             \
+  };                                                                         \
+  template <class Core, class R, class... P>                                 \
+  struct ConvEntry<CallConv::NAME, Core, R, P...> {                          \
+    static R ATTR Call(P... p) { return Core::Handle(Core::TakeCurrent(), p...); } \
+  };
+MOCKITNOW_CALLCONV_DEFS_(kDefault, )
+MOCKITNOW_FOR_EACH_CALLCONV_(MOCKITNOW_CALLCONV_DEFS_)
+#undef MOCKITNOW_CALLCONV_DEFS_
+
+}  // namespace internal
+}  // namespace MockItNow
+
+#endif  // MOCKITNOW_INTERNAL_CALLCONV_H_
