@@ -15,6 +15,17 @@ target_include_directories(mockitnow_cut_plain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 
 set(MOCKITNOW_TEST_LIBS mockitnow_cut mockitnow_cut_plain)
 
+# i386-only calling conventions (regparm, fastcall, stdcall, thiscall, sret,
+# x87 returns): their code under test, and callers in a TU of their own.
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+  add_library(mockitnow_cut_i386 STATIC
+    cut/i386_conventions.cpp
+    cut/i386_conventions_callers.cpp)
+  target_include_directories(mockitnow_cut_i386 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  mockitnow_instrument(mockitnow_cut_i386)
+  list(APPEND MOCKITNOW_TEST_LIBS mockitnow_cut_i386)
+endif()
+
 # One executable per component. Extra code under test for a component goes
 # in cut/<component>*.cpp and is listed in MOCKITNOW_CUT_<component>.
 set(MOCKITNOW_TESTS
@@ -23,6 +34,9 @@ set(MOCKITNOW_TESTS
   misuse
   gtest_order
 )
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+  list(APPEND MOCKITNOW_TESTS i386_conventions)
+endif()
 foreach(t IN LISTS MOCKITNOW_TESTS)
   set(_srcs test_${t}.cpp)
   if(t STREQUAL "gtest_order")
