@@ -7,6 +7,9 @@
 //   [endbr64|endbr32] e8 rel32        direct call (clang, gcc -fno-pie, i386)
 //   [endbr64]         ff 15 disp32    call through the GOT (gcc PIE)
 //   [endbr64]         67 e8 rel32     GOT call relaxed by the linker
+// clang 14-16 -fsanitize=function (part of -fsanitize=undefined) puts an
+// 8-byte signature at the entry, before anything else: `eb 06` (jmp over it),
+// `76 32` ("v2"), a 32-bit RTTI offset. It is skipped like endbr.
 // A function address taken from a non-PIE executable may be a PLT stub
 // (ff 25 / f2 ff 25 / endbr64 + bnd jmp); it is followed through its GOT slot.
 #include <cstdio>
@@ -83,6 +86,12 @@ std::string FirstBytes(const Byte* p) {
 
 }  // namespace
 
+// clang's -fsanitize=function prologue (see the top of the file).
+const Byte* SkipUbsanSignature(const Byte* p) {
+  if (p[0] == 0xeb && p[1] == 0x06 && p[2] == 0x76 && p[3] == 0x32) return p + 8;
+  return p;
+}
+
 EntryInfo DecodeEntry(const void* fn) {
   EntryInfo info;
   if (!fn) {
@@ -90,7 +99,7 @@ EntryInfo DecodeEntry(const void* fn) {
     return info;
   }
   const Byte* entry = FollowPlt(static_cast<const Byte*>(fn));
-  const Byte* q = SkipEndbr(entry);
+  const Byte* q = SkipEndbr(SkipUbsanSignature(SkipEndbr(entry)));
   const Byte* target = nullptr;
   const Byte* site = nullptr;
   if (q[0] == 0xe8) {
