@@ -196,3 +196,69 @@ TEST(Misuse, ExceptionLeavingReplaySkipsVerificationOfThatBlock) {
   // The Mocker still verifies at destruction: the missing call is reported.
   EXPECT_TRUE(c.Has(Kind::kMissingCall)) << c.All();
 }
+
+TEST(Misuse, ThrowFromANoexceptFunctionIsRefused) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Safe);
+    RECORD { EXPECT_THROW(Basics::Safe(1), std::runtime_error("would terminate")); }
+    REPLAY { EXPECT_EQ(Basics::Safe(1), 0); }  // refused: returns the default instead
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_TRUE(Contains(c.failures[0].message,
+                       "Basics::Safe(int) is noexcept: an exception thrown by its mock "
+                       "would call std::terminate"))
+      << c.All();
+}
+
+TEST(Misuse, ReferenceReturnWithoutAValueThrowsAClearError) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Name);
+  RECORD {
+    // A bare call cannot make up a reference: the error says what to write.
+    std::string msg = UsageMessage([] { Basics::Name(); });
+    EXPECT_TRUE(Contains(msg, "record it with EXPECT_RETURN(call, value)")) << msg;
+  }
+  REPLAY {}
+}
+
+TEST(Misuse, UnexpectedCallOfAReferenceReturningFunction) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Name);
+    RECORD {}
+    REPLAY {
+      EXPECT_THROW(Basics::Name(), MockItNow::UnexpectedCallError);
+    }
+  }
+  EXPECT_TRUE(c.Has(Kind::kUnexpectedCall)) << c.All();
+  EXPECT_TRUE(Contains(c.All(), "no return value is set for Basics::Name()")) << c.All();
+}
+
+TEST(Misuse, ReferenceReturnIsReturnedAsRecorded) {
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Name);
+  std::string mine = "mocked name";
+  RECORD { EXPECT_RETURN(Basics::Name(), mine); }
+  REPLAY { EXPECT_EQ(&Basics::Name(), &mine); }
+}
+
+TEST(Misuse, SameCodeRegisteredWithAnotherSignature) {
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  auto wrong = reinterpret_cast<long (*)(long)>(
+      reinterpret_cast<void (*)()>(&Basics::Twice));
+  std::string msg = UsageMessage([&] { mocker.Register(wrong, "TwiceAsLong"); });
+  EXPECT_TRUE(Contains(msg, "names the same code as Basics::Twice(int)")) << msg;
+  EXPECT_TRUE(Contains(msg, "with a different signature")) << msg;
+}
+
+TEST(Misuse, NullFunctionPointer) {
+  MockItNow::Mocker mocker;
+  int (*none)(int) = nullptr;
+  std::string msg = UsageMessage([&] { mocker.Register(none, "none"); });
+  EXPECT_TRUE(Contains(msg, "the function address is null")) << msg;
+}
