@@ -95,6 +95,7 @@ TEST(ReturnsIntegers, AllWidthsThroughACompiledCaller) {
   REPLAY { EXPECT_EQ(RetCallers::SumOfInts(), expected); }
 }
 
+#ifdef __SIZEOF_INT128__  // the type exists on x86-64 only
 TEST(ReturnsIntegers, Int128InRaxAndRdx) {
   MockItNow::Mocker mocker;
   REGISTER(Ret::I128);
@@ -102,6 +103,7 @@ TEST(ReturnsIntegers, Int128InRaxAndRdx) {
   RECORD { EXPECT_RETURN(Ret::I128(), big); }
   REPLAY { EXPECT_TRUE(RetCallers::I128Plus1() == big + 1); }
 }
+#endif
 
 TEST(ReturnsIntegers, DefaultReturnConvertsAnIntLiteral) {
   MockItNow::Mocker mocker;

@@ -17,7 +17,9 @@ std::uint32_t U32() { return 32; }
 std::int64_t I64() { return -64; }
 std::uint64_t U64() { return 64; }
 char Char() { return 'r'; }
+#ifdef __SIZEOF_INT128__  // x86-64 only
 __int128 I128() { return 128; }
+#endif
 bool True() { return true; }
 bool False() { return false; }
 Color PlainEnum() { return kRed; }

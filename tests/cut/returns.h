@@ -48,7 +48,9 @@ std::uint32_t U32();                 // 32
 std::int64_t I64();                  // -64
 std::uint64_t U64();                 // 64
 char Char();                         // 'r'
+#ifdef __SIZEOF_INT128__  // x86-64 only
 __int128 I128();                     // 128
+#endif
 bool True();                         // true
 bool False();                        // false
 Color PlainEnum();                   // kRed
@@ -86,7 +88,9 @@ long SmallSum();                     // all fields of the small structs
 long LargeSum();                     // sum of BigStruct().v
 int MoveOnlyValue();                 // *MoveOnly(), or -1 when null
 std::string StringTwice();           // String() + String()
+#ifdef __SIZEOF_INT128__  // x86-64 only
 __int128 I128Plus1();
+#endif
 }  // namespace RetCallers
 
 #endif  // MOCKITNOW_TESTS_CUT_RETURNS_H_

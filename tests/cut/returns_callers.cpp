@@ -58,5 +58,7 @@ std::string StringTwice() {
   std::string first = Ret::String();  // sequenced: the first call comes first
   return first + Ret::String();
 }
+#ifdef __SIZEOF_INT128__  // x86-64 only
 __int128 I128Plus1() { return Ret::I128() + 1; }
+#endif
 }  // namespace RetCallers
