@@ -10,6 +10,8 @@
 #define MOCKITNOW_INTERNAL_TYPED_H_
 
 #include <cmath>
+#include <complex>
+#include <limits>
 #include <cstring>
 #include <exception>
 #include <functional>
@@ -67,6 +69,28 @@ struct HasEqual<T, std::void_t<decltype(static_cast<bool>(
                        std::declval<const T&>() == std::declval<const T&>()))>>
     : std::true_type {};
 
+template <class T>
+struct IsComplex : std::false_type {};
+template <class F>
+struct IsComplex<std::complex<F>> : std::true_type {};
+
+// GCC/Clang vector types (__m128, __m256d, ...): subscriptable scalars that
+// are not pointers; their == yields a lane mask, not a bool.
+template <class T, class = void>
+struct IsSimdVector : std::false_type {};
+template <class T>
+struct IsSimdVector<T, std::void_t<decltype(std::declval<const T&>()[0])>>
+    : std::bool_constant<!std::is_class_v<T> && !std::is_pointer_v<T> &&
+                         !std::is_array_v<T> && std::is_trivially_copyable_v<T>> {};
+
+// The bytes of a floating-point object that hold its value (x87 long
+// double: 10 of its 12 or 16; the rest is padding with arbitrary contents).
+template <class D>
+constexpr std::size_t ValueBytes() {
+  if constexpr (std::numeric_limits<D>::digits == 64 && sizeof(D) > 10) return 10;
+  return sizeof(D);
+}
+
 template <class D>
 bool ValuesEqual(const D& a, const D& b, bool* comparable) {
   if constexpr (std::is_pointer_v<D> &&
@@ -75,7 +99,16 @@ bool ValuesEqual(const D& a, const D& b, bool* comparable) {
     return std::strcmp(a, b) == 0;
   } else if constexpr (std::is_floating_point_v<D>) {
     if (a == b) return true;
-    return std::isnan(a) && std::isnan(b) && std::memcmp(&a, &b, sizeof(D)) == 0;
+    // NaNs match the same NaN (payload included), and nothing else.
+    return std::isnan(a) && std::isnan(b) &&
+           std::memcmp(&a, &b, ValueBytes<D>()) == 0;
+  } else if constexpr (IsComplex<D>::value) {
+    // Component-wise with the rule above (operator== never matches a NaN).
+    const auto ar = a.real(), br = b.real(), ai = a.imag(), bi = b.imag();
+    return ValuesEqual(ar, br, comparable) && ValuesEqual(ai, bi, comparable);
+  } else if constexpr (IsSimdVector<D>::value) {
+    // SIMD registers match bit for bit.
+    return std::memcmp(&a, &b, sizeof(D)) == 0;
   } else if constexpr (HasEqual<D>::value) {
     return static_cast<bool>(a == b);
   } else {
