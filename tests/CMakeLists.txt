@@ -40,3 +40,6 @@ set_tests_properties(no_harness.fails_the_process PROPERTIES
   PASS_REGULAR_EXPRESSION "Missing call to Basics::Add\\(int, int\\).*exiting with status 1")
 add_test(NAME no_harness.exit_status_is_nonzero COMMAND no_harness)
 set_tests_properties(no_harness.exit_status_is_nonzero PROPERTIES LABELS unit WILL_FAIL ON)
+
+# Issue 4: the hard cases (label `hardcases`), in their own directory.
+add_subdirectory(hardcases)

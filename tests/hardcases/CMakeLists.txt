@@ -1,0 +1,41 @@
+# Issue 4, the hard cases: bit-exact floating point, FP environment, an ABI
+# corpus, optimiser hazards and exceptions. ctest label `hardcases`.
+#
+# Code under test lives in cut/ and is instrumented; each test file's driver
+# calls it from another (uninstrumented) translation unit.
+
+set(_hc_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(_hc_x86 OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86" OR CMAKE_SIZEOF_VOID_P EQUAL 4)
+  set(_hc_x86 ON)
+endif()
+set(_hc_64 OFF)
+if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+  set(_hc_64 ON)
+endif()
+
+# ---- 4.1 floating point --------------------------------------------------------
+add_library(hc_cut_fp STATIC cut/fp.cpp cut/fp_avx.cpp)
+set_source_files_properties(cut/fp_avx.cpp PROPERTIES COMPILE_OPTIONS "-mavx")
+if(_hc_64)
+  # __m512d: x86-64 only here (AVX-512 state exists in 32-bit mode too, but
+  # the i386 leg runs under qemu, which has no AVX-512).
+  target_sources(hc_cut_fp PRIVATE cut/fp_avx512.cpp)
+  set_source_files_properties(cut/fp_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+endif()
+target_include_directories(hc_cut_fp PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_fp)
+
+set(_hc_fp_srcs test_fp.cpp fp_avx_driver.cpp)
+if(_hc_64)
+  # Same driver source, AVX-512 variant.
+  configure_file(fp_avx_driver.cpp ${CMAKE_CURRENT_BINARY_DIR}/fp_avx512_driver.cpp COPYONLY)
+  list(APPEND _hc_fp_srcs ${CMAKE_CURRENT_BINARY_DIR}/fp_avx512_driver.cpp)
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/fp_avx512_driver.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f" COMPILE_DEFINITIONS HC_AVX512)
+endif()
+# The drivers come last on the link line so that inline functions they share
+# with test_fp.cpp are taken from test_fp.cpp (built without -mavx).
+set_source_files_properties(fp_avx_driver.cpp PROPERTIES COMPILE_OPTIONS "-mavx")
+mockitnow_add_gtest(test_hc_fp SOURCES ${_hc_fp_srcs} LIBS hc_cut_fp LABELS hardcases)
+target_include_directories(test_hc_fp PRIVATE ${_hc_dir} ${_hc_dir}/..)
