@@ -39,3 +39,9 @@ endif()
 set_source_files_properties(fp_avx_driver.cpp PROPERTIES COMPILE_OPTIONS "-mavx")
 mockitnow_add_gtest(test_hc_fp SOURCES ${_hc_fp_srcs} LIBS hc_cut_fp LABELS hardcases)
 target_include_directories(test_hc_fp PRIVATE ${_hc_dir} ${_hc_dir}/..)
+
+# ---- 4.2 FP environment --------------------------------------------------------
+add_library(hc_cut_fpenv STATIC cut/fpenv.cpp)
+target_include_directories(hc_cut_fpenv PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_fpenv)
+mockitnow_add_gtest(test_hc_fpenv SOURCES test_fpenv.cpp LIBS hc_cut_fpenv LABELS hardcases)
