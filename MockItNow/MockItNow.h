@@ -45,9 +45,19 @@
 // when callers in its own translation unit could inline it, fold its constant
 // result or assume it never throws. Expands to noinline + weak: a weak
 // definition may be replaced at link time, so the optimiser must call it.
+// It also switches off tail calls inside the function: otherwise gcc and
+// clang turn a self-recursive call (even `n * f(n - 1)`) into a loop that
+// never reaches the hook, weak or not.
 //
 //   MOCKITNOW_MOCKABLE int Tariff(int zone) { return zone * 3; }
+#if defined(__clang__)
+#define MOCKITNOW_MOCKABLE __attribute__((noinline, weak, disable_tail_calls))
+#elif defined(__GNUC__)
+#define MOCKITNOW_MOCKABLE \
+  __attribute__((noinline, weak, optimize("no-optimize-sibling-calls")))
+#else
 #define MOCKITNOW_MOCKABLE __attribute__((noinline, weak))
+#endif
 
 // ---- registration ----------------------------------------------------------
 
