@@ -45,3 +45,18 @@ add_library(hc_cut_fpenv STATIC cut/fpenv.cpp)
 target_include_directories(hc_cut_fpenv PUBLIC ${_hc_dir} ${_hc_dir}/..)
 mockitnow_instrument(hc_cut_fpenv)
 mockitnow_add_gtest(test_hc_fpenv SOURCES test_fpenv.cpp LIBS hc_cut_fpenv LABELS hardcases)
+
+# ---- 4.3 ABI corpus ------------------------------------------------------------
+add_library(hc_cut_abi STATIC cut/abi.cpp cut/abi_tail.cpp cut/abi_tail2.cpp)
+target_link_libraries(hc_cut_abi PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
+target_include_directories(hc_cut_abi PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_abi)
+mockitnow_add_gtest(test_hc_abi SOURCES test_abi.cpp LIBS hc_cut_abi LABELS hardcases)
+
+# Variadic functions are refused at compile time, with a message saying so.
+add_test(NAME hardcases.variadic_refused_at_compile_time
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DMOCKITNOW_NO_GTEST
+          -I${PROJECT_SOURCE_DIR} -I${_hc_dir} ${_hc_dir}/variadic_refused.cpp)
+set_tests_properties(hardcases.variadic_refused_at_compile_time PROPERTIES
+  LABELS hardcases
+  PASS_REGULAR_EXPRESSION "variadic functions cannot be mocked")
