@@ -60,3 +60,22 @@ add_test(NAME hardcases.variadic_refused_at_compile_time
 set_tests_properties(hardcases.variadic_refused_at_compile_time PROPERTIES
   LABELS hardcases
   PASS_REGULAR_EXPRESSION "variadic functions cannot be mocked")
+
+# ---- 4.4 optimiser hazards -----------------------------------------------------
+# Always -O2 (also on the debug legs): the hazards are the optimiser's.
+add_library(hc_cut_hazards STATIC cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
+                                  cut/hz_icf_on.cpp)
+target_include_directories(hc_cut_hazards PUBLIC ${_hc_dir} ${_hc_dir}/..)
+target_link_libraries(hc_cut_hazards PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
+mockitnow_instrument(hc_cut_hazards)
+set_source_files_properties(cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
+  PROPERTIES COMPILE_OPTIONS "-O2")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(cut/hz_icf_on.cpp PROPERTIES COMPILE_OPTIONS "-O2;-fipa-icf")
+else()
+  set_source_files_properties(cut/hz_icf_on.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+endif()
+add_library(hc_cut_hazards_plain STATIC cut/hz_plain.cpp)  # not instrumented
+target_include_directories(hc_cut_hazards_plain PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_add_gtest(test_hc_hazards SOURCES test_hazards.cpp
+  LIBS hc_cut_hazards hc_cut_hazards_plain LABELS hardcases)

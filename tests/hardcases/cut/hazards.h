@@ -1,0 +1,69 @@
+// Optimiser hazards: each comes as a plain function (what the optimiser may
+// see through) and as a MOCKITNOW_MOCKABLE one (the documented rule), with
+// callers in the same translation unit. All built at -O2 on every leg.
+#ifndef MOCKITNOW_TESTS_HARDCASES_CUT_HAZARDS_H_
+#define MOCKITNOW_TESTS_HARDCASES_CUT_HAZARDS_H_
+
+namespace hz {
+
+// Same-TU inlining.
+int InlCallee(int x);    // x * 3
+int InlCaller(int x);    // InlCallee(x) + 1, same TU
+int InlCalleeM(int x);   // MOCKITNOW_MOCKABLE
+int InlCallerM(int x);
+int XtuCaller(int x);    // InlCallee(x) + 1 from another TU
+
+// Inferred purity: noinline, but the optimiser sees there are no side effects.
+int PureCallee(int x);   // x * 5, noinline
+int PureCaller(int x);   // PureCallee(x) + PureCallee(x): CSE'd to one call
+int PureDiscard(int x);  // PureCallee(x); return x: call deleted
+int PureCalleeM(int x);
+int PureCallerM(int x);
+int PureDiscardM(int x);
+// Declared pure: callers in *other* TUs may merge calls too.
+__attribute__((pure)) int DeclaredPure(int x);
+int DeclaredPureCaller(int x);  // DeclaredPure(x) + DeclaredPure(x), other TU
+
+// Constant return propagated into same-TU callers.
+int ConstRet();          // 42, noinline
+int ConstRetCaller();    // ConstRet() + 1
+int ConstRetM();
+int ConstRetCallerM();
+
+// Inferred nothrow: the caller has a cleanup (Guard) around the call.
+extern int g_guards_destroyed;
+void NothrowCallee(int* p);   // ++*p, noinline: provably cannot throw
+int NothrowCaller(int x);     // { Guard g; NothrowCallee(&x); return x; }
+void NothrowCalleeM(int* p);
+int NothrowCallerM(int x);
+
+// gcc partial inlining: the caller calls Split's body clone
+// (`Split(int) [clone .part.0]`) directly, behind Split's entry hook.
+int Split(int x);
+int SplitCaller(int x);
+int SplitM(int x);
+int SplitCallerM(int x);
+int Heavy(int x);  // other TU
+
+// Self-recursion turned into a loop.
+int FactPlain(int n);
+int FactM(int n);
+
+// Identical code folding (gcc -fipa-icf; mockitnow_instrument adds
+// -fno-ipa-icf). IcfOn* are built with -fipa-icf put back.
+int IcfA(int x);
+int IcfB(int x);
+int IcfOnA(int x);
+int IcfOnB(int x);
+
+// A header-inline function: every TU that uses it emits a copy, the linker
+// keeps one (instrumented or not, depending on link order).
+inline int HeaderInline(int x) { return x * 11; }
+int HeaderInlineUser(int x);  // instrumented TU using it
+
+// Built without instrumentation.
+int NotInstrumentedHz(int x);
+
+}  // namespace hz
+
+#endif  // MOCKITNOW_TESTS_HARDCASES_CUT_HAZARDS_H_
