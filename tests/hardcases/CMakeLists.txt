@@ -79,3 +79,11 @@ add_library(hc_cut_hazards_plain STATIC cut/hz_plain.cpp)  # not instrumented
 target_include_directories(hc_cut_hazards_plain PUBLIC ${_hc_dir} ${_hc_dir}/..)
 mockitnow_add_gtest(test_hc_hazards SOURCES test_hazards.cpp
   LIBS hc_cut_hazards hc_cut_hazards_plain LABELS hardcases)
+
+# ---- 4.5 exceptions --------------------------------------------------------------
+add_library(hc_cut_exc STATIC cut/exc_levels.cpp cut/exc_leaf.cpp)
+target_include_directories(hc_cut_exc PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_exc)
+set_source_files_properties(cut/exc_levels.cpp cut/exc_leaf.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+mockitnow_add_gtest(test_hc_exceptions SOURCES test_exceptions.cpp LIBS hc_cut_exc
+  LABELS hardcases)
