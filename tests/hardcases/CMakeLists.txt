@@ -87,3 +87,7 @@ mockitnow_instrument(hc_cut_exc)
 set_source_files_properties(cut/exc_levels.cpp cut/exc_leaf.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 mockitnow_add_gtest(test_hc_exceptions SOURCES test_exceptions.cpp LIBS hc_cut_exc
   LABELS hardcases)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # va_list is __va_list_tag[1]; gcc warns about its attributes in templates.
+  target_compile_options(test_hc_abi PRIVATE -Wno-attributes -Wno-ignored-attributes)
+endif()

@@ -68,10 +68,12 @@ TEST(HardcasesAbi, ArrayInStruct) { HC_FREE(PassArr, (Arr{{9, 9, 9, 9}}), (Arr{{
 TEST(HardcasesAbi, FloatArrayInStruct) {
   HC_FREE(PassArrF, (ArrF{{-1.f, -2.f, -3.f}}), (ArrF{{1.f, 2.f, 3.f}}));
 }
+#if defined(__SSE__)
 TEST(HardcasesAbi, StructWithM128) {
   HC_FREE(PassV128, (V128{_mm_set1_ps(-1.f)}), (V128{_mm_setr_ps(1, 2, 3, 4)}),
           _mm_setr_ps(5, 6, 7, 8));
 }
+#endif
 TEST(HardcasesAbi, Packed) {
   Packed a, b, m;
   a.c = 'a', a.i = 1000, b.c = 'b', b.i = 2000, m.c = 'm', m.i = -1;

@@ -158,10 +158,12 @@ Packed PassPacked(Packed a, Packed b) {
   r.i = a.i + b.i;
   return r;
 }
+#if defined(__SSE__)
 V128 PassV128(V128 a, __m128 b) {
   D(a, b);
   return {_mm_add_ps(a.v, b)};
 }
+#endif
 Color PassEnum(Color a, Color b) {
   D(a, b);
   return a == Color::kRed ? b : Color::kBlue;

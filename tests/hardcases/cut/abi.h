@@ -150,12 +150,14 @@ struct Empty {};                                 // ignored / one byte
 inline auto HcMembers(const Empty&) { return std::make_tuple(0); }
 struct __attribute__((packed)) Packed { char c; int i; };  // 5 bytes, unaligned
 inline auto HcMembers(const Packed& x) { return std::make_tuple(x.c, int(x.i)); }
+#if defined(__SSE__)
 struct V128 { __m128 v; };                       // SSE + SSEUP: one xmm
 inline auto HcMembers(const V128& x) {
   float f[4];
   std::memcpy(f, &x.v, sizeof f);
   return std::make_tuple(f[0], f[1], f[2], f[3]);
 }
+#endif
 enum class Color : short { kRed = 1, kGreen = 2, kBlue = 300 };
 
 // Non-trivially copyable: passed and returned by invisible reference.
@@ -210,7 +212,9 @@ long double PassLongDouble(long double, double, long double);
 Empty PassEmpty(Empty, int, Empty);
 int EmptyBetween(Empty, int, Empty, double, Empty);
 Packed PassPacked(Packed, Packed);
+#if defined(__SSE__)
 V128 PassV128(V128, __m128);
+#endif
 Color PassEnum(Color, Color);
 NonTrivial PassNonTrivial(NonTrivial, int);
 int PassWithDtor(WithDtor, WithDtor);
