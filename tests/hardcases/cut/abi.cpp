@@ -230,13 +230,6 @@ int VSum(int n, va_list ap) {
   D(n, s);
   return s;
 }
-int Sum(int n, ...) {
-  va_list ap;
-  va_start(ap, n);
-  int s = VSum(n, ap);
-  va_end(ap);
-  return s;
-}
 // Recursion: MOCKITNOW_MOCKABLE, else gcc and clang at -O2 turn the
 // self-call into a loop that never reaches the hook (docs/hazards.md).
 MOCKITNOW_MOCKABLE int Fact(int n) {
