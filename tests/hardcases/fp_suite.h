@@ -153,7 +153,7 @@ std::vector<T> LaneSpecials(const std::vector<Lane>& s) {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t stride : {std::size_t{0}, std::size_t{1}, std::size_t{5}}) {
       T v;
-      std::memset(&v, 0, sizeof v);
+      std::memset(static_cast<void*>(&v), 0, sizeof v);
       for (std::size_t k = 0; k < kLanes; ++k)
         std::memcpy(reinterpret_cast<unsigned char*>(&v) + k * sizeof(Lane),
                     &s[(i + k * stride) % n], sizeof(Lane));
@@ -167,7 +167,7 @@ std::vector<T> LaneSpecials(const std::vector<Lane>& s) {
 template <class T>
 T RandomValue(Rng& g) {
   T v;
-  std::memset(&v, 0, sizeof v);
+  std::memset(static_cast<void*>(&v), 0, sizeof v);
   g.Fill(&v, SignificantBytes<T>());
   return v;
 }

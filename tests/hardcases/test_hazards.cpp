@@ -104,7 +104,7 @@ TEST(HardcasesHazards, ConstantReturnRuleMockable) {
 // throw, so why clean up?): a mock's exception then either calls
 // std::terminate or skips the caller's destructors. Run it in a child.
 TEST(HardcasesHazards, InferredNothrowPlainIsCompilersChoice) {
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  // "fast" death tests fork without exec: also fine under qemu-user.
   static int status_seen = -1;
   EXPECT_EXIT(
       {
@@ -221,12 +221,16 @@ TEST(HardcasesHazards, IdenticalCodeFoldingWhenEnabled) {
     RECORD {}
     REPLAY {
       EXPECT_EQ(hz::IcfOnA(1), -5);
-      if (!registration_refused) EXPECT_EQ(hz::IcfOnB(1), 10);
+      if (!registration_refused) {
+        EXPECT_EQ(hz::IcfOnB(1), 10);
+      }
     }
   }
   std::printf("[ hardcases ] hazard ICF with -fipa-icf: %s\n",
               same ? "folded to one address" : "not folded (distinct functions)");
-  if (same) EXPECT_TRUE(registration_refused) << "folded functions must be reported";
+  if (same) {
+    EXPECT_TRUE(registration_refused) << "folded functions must be reported";
+  }
 }
 
 // ---- inline functions, uninstrumented code -------------------------------------
@@ -241,8 +245,9 @@ TEST(HardcasesHazards, UninstrumentedFunctionIsReported) {
     EXPECT_NE(std::string(e.what()).find("NotInstrumentedHz"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(thrown || failures.Has(Kind::kUsage)) << failures.All();
-  if (!failures.failures.empty())
+  if (!failures.failures.empty()) {
     EXPECT_NE(failures.All().find("NotInstrumentedHz"), std::string::npos) << failures.All();
+  }
 }
 // `&HeaderInline` names whichever copy the linker kept: this TU's
 // (uninstrumented: reported) or the code under test's (mockable). Either
