@@ -120,7 +120,12 @@ class TypedCallHandle : public CallHandle {
     if constexpr (!std::is_void_v<R>) {
       if (!e_) return *this;
       if (e_->ReturnType() != typeid(TypeTag<R>)) {
-        e_->SetReturnErased(std::any(internal::Decay<V>(std::forward<V>(value))));
+        // Only copyable values fit in std::any; arrays (string literals) decay.
+        using D = std::decay_t<V>;
+        if constexpr (std::is_copy_constructible_v<D>)
+          e_->SetReturnErased(std::any(D(std::forward<V>(value))));
+        else
+          e_->SetReturnErased(std::any());
         return *this;
       }
       static_cast<internal::ReturnHolder<R>*>(e_->ReturnHolder())
@@ -196,7 +201,9 @@ class Spy {
     const auto& stored = std::get<I + E::kSelf>(e_->captured().at(call));
     static_assert(!std::is_same_v<std::decay_t<decltype(stored)>, std::monostate>,
                   "MockItNow: this argument type cannot be copied, so spies do not keep it");
-    if (!stored) throw UsageError("MockItNow: spy argument was not captured");
+    if (!stored) throw UsageError(
+          "MockItNow: spy argument was not captured (the instrument-functions "
+          "backend cannot read arguments on x86-64; use MOCKITNOW_BACKEND=fentry)");
     return *stored;
   }
   // The object a member function was called on.

@@ -20,6 +20,7 @@
 
 extern "C" {
 __attribute__((visibility("hidden"))) unsigned char mockitnow_active = 0;
+__attribute__((visibility("hidden"))) unsigned char mockitnow_site_filter[1 << 16] = {};
 }
 
 namespace MockItNow {
@@ -79,7 +80,6 @@ Reporter* GetReporter() {
 namespace internal {
 
 namespace {
-thread_local ThreadState t_state;
 
 std::atomic<int> g_active_sessions{0};
 std::atomic<Session*> g_all_threads_session{nullptr};
@@ -87,6 +87,20 @@ std::once_flag g_platform_once;
 
 void UpdateActive() {
   mockitnow_active = g_active_sessions.load() > 0 ? 1 : 0;
+}
+
+// The thunk's pre-dispatch filter (platform.h): counts per low 16 bits of a
+// registered site; 255 is sticky so a saturated slot never reads zero early.
+std::mutex g_filter_mutex;
+void FilterAdd(const void* site) {
+  std::lock_guard<std::mutex> lock(g_filter_mutex);
+  unsigned char& slot = mockitnow_site_filter[reinterpret_cast<std::uintptr_t>(site) & 0xffff];
+  if (slot < 255) ++slot;
+}
+void FilterRemove(const void* site) {
+  std::lock_guard<std::mutex> lock(g_filter_mutex);
+  unsigned char& slot = mockitnow_site_filter[reinterpret_cast<std::uintptr_t>(site) & 0xffff];
+  if (slot > 0 && slot < 255) --slot;
 }
 
 std::size_t Hash(const void* p, std::size_t mask) {
@@ -100,7 +114,6 @@ std::string Loc(const SourceLoc& l) { return l.file + ":" + std::to_string(l.lin
 
 }  // namespace
 
-ThreadState& TS() { return t_state; }
 
 void SetAllThreadsSession(Session* s, bool on) {
   if (on) {
@@ -118,7 +131,7 @@ void SetAllThreadsSession(Session* s, bool on) {
 extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site,
                                                                           void*) {
   using namespace MockItNow::internal;
-  ThreadState& ts = t_state;
+  ThreadState& ts = TS();
   if (ts.guard) return nullptr;
   Session* s = ts.session;
   if (!s) {
@@ -234,6 +247,10 @@ Session::Session(const char* file, int line) {
 }
 
 Session::~Session() {
+  for (auto& reg : regs_) {
+    FilterRemove(reg->site);
+    if (reg->pad) DisarmPad(reg->pad);  // the NOPs are back
+  }
   if (!regs_.empty()) {
     --g_active_sessions;
     UpdateActive();
@@ -303,6 +320,11 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
     throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
                      std::to_string(line) + "): " + info.error);
   }
+  std::string refused = RefuseSignature(sig);
+  if (!refused.empty()) {
+    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
+                     std::to_string(line) + "): " + refused);
+  }
   if (Registration* existing = Lookup(info.site)) {
     if (*existing->signature != *sig.signature) {
       throw UsageError("MockItNow: " + name + " at " + file + ":" + std::to_string(line) +
@@ -318,7 +340,14 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
     }
     return existing;
   }
+  std::string pad_error;
+  if (info.pad && !ArmPad(info, &pad_error)) {
+    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
+                     std::to_string(line) + "): its patchable entry at " +
+                     PrintPointer(info.pad) + " could not be patched: " + pad_error);
+  }
   auto reg = std::make_unique<Registration>();
+  reg->pad = info.pad;
   reg->fn = fn;
   reg->entry = info.entry;
   reg->site = info.site;
@@ -328,10 +357,13 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->is_noexcept = sig.is_noexcept;
   reg->is_member = sig.is_member;
   reg->arity = sig.arity;
+  reg->no_args_decide = sig.no_args_decide;
+  reg->no_args_target = sig.no_args_target;
   reg->session = this;
   reg->loc = {file, line};
   Registration* raw = reg.get();
   Insert(raw);
+  FilterAdd(raw->site);
   if (regs_.empty()) {
     ++g_active_sessions;
     UpdateActive();
@@ -389,8 +421,14 @@ ExpectationBase* Session::Select(Registration* reg, const void* args,
         if (!e->Satisfied()) break;
       }
     } else {
-      for (ExpectationBase* e : sequence_)
+      // Saturated expectations never take a call again: skip that prefix, so
+      // replaying in (roughly) recorded order stays O(1) per call.
+      while (unordered_start_ < sequence_.size() && sequence_[unordered_start_]->Saturated())
+        ++unordered_start_;
+      for (std::size_t i = unordered_start_; i < sequence_.size(); ++i) {
+        ExpectationBase* e = sequence_[i];
         if (e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr)) return take(e);
+      }
     }
     for (ExpectationBase* e : free_)
       if (e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr)) return take(e);

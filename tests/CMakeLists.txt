@@ -1,6 +1,13 @@
 # MockItNow's test suite: GoogleTest executables, one per component, over
 # code under test ("cut") built with mockitnow_instrument().
 
+# The backend comparison suite (both backends); with instrument-functions it
+# is the only one.
+add_subdirectory(cyg)
+if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+  return()
+endif()
+
 # The code under test, instrumented, in its own translation units so the
 # optimiser cannot see through the functions the tests mock.
 add_compile_options(-Wall -Wextra)
@@ -9,7 +16,11 @@ add_library(mockitnow_cut STATIC
   cut/basics.cpp
   cut/callers.cpp)
 target_include_directories(mockitnow_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-mockitnow_instrument(mockitnow_cut)
+if(MOCKITNOW_PATCHABLE_TESTS)
+  mockitnow_instrument(mockitnow_cut PATCHABLE)  # NOP pads patched on registration
+else()
+  mockitnow_instrument(mockitnow_cut)
+endif()
 
 # Built WITHOUT instrumentation: registering these must fail clearly.
 add_library(mockitnow_cut_plain STATIC cut/plain.cpp)
@@ -18,19 +29,105 @@ target_include_directories(mockitnow_cut_plain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 set(MOCKITNOW_TEST_LIBS mockitnow_cut mockitnow_cut_plain)
 
 # One executable per component. Extra code under test for a component goes
-# in cut/<component>*.cpp and is listed in MOCKITNOW_CUT_<component>.
+# in cut/<component>*.cpp and is listed in MOCKITNOW_CUT_<component> (an
+# instrumented static library of its own); extra test sources in
+# MOCKITNOW_SRCS_<component>; extra libraries in MOCKITNOW_LIBS_<component>.
 set(MOCKITNOW_TESTS
   record_replay
   messages
   misuse
   gtest_order
+  functions
+  members
+  returns
+  params
+  direct_api
+  spy
+  exceptions
+  threads
+  multi_tu
+  plugin
+  nopie
 )
+set(MOCKITNOW_SRCS_gtest_order test_gtest_order_b.cpp)
+
+# --- functions: another TU, a static library and a shared library ----------
+# Linked straight into the test executable, instrumented per source file.
+set(MOCKITNOW_SRCS_functions cut/functions_tu.cpp)
+if(MOCKITNOW_PATCHABLE_TESTS)
+  set(_tu_hook "-fpatchable-function-entry=5")
+else()
+  set(_tu_hook "-pg;-mfentry")
+endif()
+set_source_files_properties(cut/functions_tu.cpp PROPERTIES
+  COMPILE_OPTIONS "${_tu_hook};-fno-lto")
+set(MOCKITNOW_CUT_functions cut/functions_static.cpp cut/functions_callers.cpp
+                            cut/functions_same_tu.cpp)
+# The code under test as a shared library: its hook calls go through its
+# PLT/GOT to __fentry__, which the executable must define and export.
+add_library(mockitnow_cut_shared SHARED cut/functions_shared.cpp
+                                        cut/functions_shared_callers.cpp)
+target_include_directories(mockitnow_cut_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_instrument(mockitnow_cut_shared)
+set(MOCKITNOW_LIBS_functions mockitnow_cut_shared ${CMAKE_DL_LIBS})
+# A plugin that is only dlopen()ed, not on the executable's link line.
+# test_plugin needs no ENABLE_EXPORTS (ld exports the executable's
+# __fentry__ because libc.so defines one); test_plugin_hidden hides it with
+# --exclude-libs,ALL and must get a clear error.
+add_library(mockitnow_cut_plugin MODULE cut/plugin.cpp cut/plugin_callers.cpp)
+mockitnow_instrument(mockitnow_cut_plugin)
+set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
+# The shared library again, from a non-PIE executable (see test_nopie.cpp).
+set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)
+
+set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
+set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
+set(MOCKITNOW_CUT_params cut/params.cpp cut/params_callers.cpp)
+set(MOCKITNOW_CUT_direct_api cut/direct_api.cpp cut/direct_api_callers.cpp)
+set(MOCKITNOW_CUT_spy cut/spy.cpp cut/spy_callers.cpp)
+set(MOCKITNOW_CUT_exceptions cut/exceptions.cpp cut/exceptions_callers.cpp
+                             cut/exceptions_same_tu.cpp)
+set(MOCKITNOW_CUT_threads cut/threads.cpp cut/threads_callers.cpp)
+set(MOCKITNOW_SRCS_multi_tu test_multi_tu_b.cpp)
+set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
+
 foreach(t IN LISTS MOCKITNOW_TESTS)
-  set(_srcs test_${t}.cpp)
-  if(t STREQUAL "gtest_order")
-    list(APPEND _srcs test_gtest_order_b.cpp)
+  set(_libs ${MOCKITNOW_TEST_LIBS})
+  if(MOCKITNOW_CUT_${t})
+    add_library(mockitnow_cut_${t} STATIC ${MOCKITNOW_CUT_${t}})
+    target_include_directories(mockitnow_cut_${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    if(MOCKITNOW_PATCHABLE_TESTS)
+      mockitnow_instrument(mockitnow_cut_${t} PATCHABLE)
+    else()
+      mockitnow_instrument(mockitnow_cut_${t})
+    endif()
+    list(APPEND _libs mockitnow_cut_${t})
   endif()
-  mockitnow_add_gtest(test_${t} SOURCES ${_srcs} LIBS ${MOCKITNOW_TEST_LIBS})
+  mockitnow_add_gtest(test_${t} SOURCES test_${t}.cpp ${MOCKITNOW_SRCS_${t}}
+                      LIBS ${_libs} ${MOCKITNOW_LIBS_${t}})
+endforeach()
+
+# Patchable entries are tested in every configuration: test_patchable links
+# its own PATCHABLE build of the basic code under test.
+add_library(mockitnow_cut_patchable STATIC cut/basics.cpp cut/callers.cpp)
+target_include_directories(mockitnow_cut_patchable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_instrument(mockitnow_cut_patchable PATCHABLE)
+mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
+                    LIBS mockitnow_cut_patchable mockitnow_cut_plain)
+
+# REGISTER(Class::VirtualMethod) finds the vtable with dlsym: the
+# executable's symbols must be in its dynamic symbol table.
+set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)
+mockitnow_add_gtest(test_plugin_hidden SOURCES test_plugin_hidden.cpp
+                    LIBS ${CMAKE_DL_LIBS})
+target_link_options(test_plugin_hidden PRIVATE "LINKER:--exclude-libs,ALL")
+set_target_properties(test_nopie PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+target_compile_options(test_nopie PRIVATE -fno-pie)
+target_link_options(test_nopie PRIVATE -no-pie)
+foreach(t test_plugin test_plugin_hidden)
+  add_dependencies(${t} mockitnow_cut_plugin)
+  target_compile_definitions(${t} PRIVATE
+    MOCKITNOW_PLUGIN_PATH="$<TARGET_FILE:mockitnow_cut_plugin>")
 endforeach()
 
 # Without a harness a failure goes to stderr and the process exits non-zero.

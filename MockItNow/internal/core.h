@@ -9,6 +9,7 @@
 #define MOCKITNOW_INTERNAL_CORE_H_
 
 #include <any>
+#include <exception>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -48,6 +49,7 @@ struct Registration {
   const void* fn = nullptr;            // what the user passed
   const unsigned char* entry = nullptr;
   const unsigned char* site = nullptr; // after the hook call: key and body
+  const unsigned char* pad = nullptr;  // patchable pad armed for this one
   void* target = nullptr;              // the typed trampoline
   std::string name;                    // "Inventory::Reserve(int, std::string const&)"
   const std::type_info* signature = nullptr;
@@ -58,6 +60,11 @@ struct Registration {
   SourceLoc loc;
   unsigned calls = 0;                  // calls seen while registered
   std::unique_ptr<ExpectationBase> default_behaviour;
+  // Backends whose hook cannot read the arguments (instrument-functions on
+  // x86-64): decide in the hook, then resume the caller in `no_args_target`.
+  int (*no_args_decide)(Registration*) = nullptr;
+  void* no_args_target = nullptr;
+  bool backend_reported = false;       // a backend warning was given once
 };
 
 // What an expectation does when it is chosen.
@@ -133,8 +140,23 @@ struct ThreadState {
   Registration* current = nullptr;  // set by dispatch, read by the trampoline
   RecordScopeState* record_scope = nullptr;
   void* mocker = nullptr;           // the Mocker owning `session`
+  // Hooks that run inside the body (instrument-functions, site == entry):
+  // call-through lets exactly one entry of this function run for real.
+  const void* bypass = nullptr;
+  // Decided in the hook, performed by the no-argument target.
+  struct NoArgsCall {
+    Registration* reg = nullptr;
+    ExpectationBase* chosen = nullptr;
+    bool record = false;
+    std::exception_ptr error;
+  } no_args;
 };
-ThreadState& TS();
+// Inline so trampolines reach it without a call: constant-initialised and
+// trivially destructible, so no guard and no TLS wrapper function.
+inline ThreadState& TS() {
+  static thread_local ThreadState state;
+  return state;
+}
 
 // Keeps MockItNow's own code (and whatever instrumented inline code it
 // reaches) from being intercepted.
@@ -181,6 +203,13 @@ struct SignatureInfo {
   bool is_member;
   std::size_t arity;
   std::string (*pretty_params)();  // "(int, std::string const&) const"
+  // For backends that cannot mock every signature (RefuseSignature).
+  const std::type_info* ret_type;
+  std::size_t ret_size;            // 0 for void
+  bool ret_is_class;               // class or union returned by value
+  bool ret_trivially_copyable;
+  int (*no_args_decide)(Registration*);
+  void* no_args_target;
 };
 
 class Session {
@@ -233,6 +262,7 @@ class Session {
   std::vector<ExpectationBase*> sequence_;  // recorded + in-order direct
   std::vector<ExpectationBase*> free_;      // unordered direct expectations
   std::size_t cursor_ = 0;
+  std::size_t unordered_start_ = 0;  // sequence_[0, this) is saturated
   ExpectationBase* last_recorded_ = nullptr;
   std::vector<std::unique_ptr<OutSlotBase>> out_slots_;
   // Open-addressing hash table, site -> registration.
