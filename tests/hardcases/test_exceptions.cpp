@@ -34,7 +34,14 @@ TEST(HardcasesExceptions, RecordedThrowCrossesFiveFrames) {
       try {
         ex::L5(4);
         ADD_FAILURE() << "nothing thrown";
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wcatch-value"  // the copy is the point
+#endif
       } catch (CountedError e) {  // by value: another non-trivial copy
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
         EXPECT_STREQ(e.what(), "disk");
         EXPECT_EQ(e.code(), 28);
         EXPECT_EQ(e.payload(), "disk/payload");
