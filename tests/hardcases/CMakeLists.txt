@@ -1,0 +1,93 @@
+# Issue 4, the hard cases: bit-exact floating point, FP environment, an ABI
+# corpus, optimiser hazards and exceptions. ctest label `hardcases`.
+#
+# Code under test lives in cut/ and is instrumented; each test file's driver
+# calls it from another (uninstrumented) translation unit.
+
+set(_hc_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(_hc_x86 OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86" OR CMAKE_SIZEOF_VOID_P EQUAL 4)
+  set(_hc_x86 ON)
+endif()
+set(_hc_64 OFF)
+if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+  set(_hc_64 ON)
+endif()
+
+# ---- 4.1 floating point --------------------------------------------------------
+add_library(hc_cut_fp STATIC cut/fp.cpp cut/fp_avx.cpp)
+set_source_files_properties(cut/fp_avx.cpp PROPERTIES COMPILE_OPTIONS "-mavx")
+if(_hc_64)
+  # __m512d: x86-64 only here (AVX-512 state exists in 32-bit mode too, but
+  # the i386 leg runs under qemu, which has no AVX-512).
+  target_sources(hc_cut_fp PRIVATE cut/fp_avx512.cpp)
+  set_source_files_properties(cut/fp_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+endif()
+target_include_directories(hc_cut_fp PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_fp)
+
+set(_hc_fp_srcs test_fp.cpp fp_avx_driver.cpp)
+if(_hc_64)
+  # Same driver source, AVX-512 variant.
+  configure_file(fp_avx_driver.cpp ${CMAKE_CURRENT_BINARY_DIR}/fp_avx512_driver.cpp COPYONLY)
+  list(APPEND _hc_fp_srcs ${CMAKE_CURRENT_BINARY_DIR}/fp_avx512_driver.cpp)
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/fp_avx512_driver.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f" COMPILE_DEFINITIONS HC_AVX512)
+endif()
+# The drivers come last on the link line so that inline functions they share
+# with test_fp.cpp are taken from test_fp.cpp (built without -mavx).
+set_source_files_properties(fp_avx_driver.cpp PROPERTIES COMPILE_OPTIONS "-mavx")
+mockitnow_add_gtest(test_hc_fp SOURCES ${_hc_fp_srcs} LIBS hc_cut_fp LABELS hardcases)
+target_include_directories(test_hc_fp PRIVATE ${_hc_dir} ${_hc_dir}/..)
+
+# ---- 4.2 FP environment --------------------------------------------------------
+add_library(hc_cut_fpenv STATIC cut/fpenv.cpp)
+target_include_directories(hc_cut_fpenv PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_fpenv)
+mockitnow_add_gtest(test_hc_fpenv SOURCES test_fpenv.cpp LIBS hc_cut_fpenv LABELS hardcases)
+
+# ---- 4.3 ABI corpus ------------------------------------------------------------
+add_library(hc_cut_abi STATIC cut/abi.cpp cut/abi_tail.cpp cut/abi_tail2.cpp)
+target_link_libraries(hc_cut_abi PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
+target_include_directories(hc_cut_abi PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_abi)
+mockitnow_add_gtest(test_hc_abi SOURCES test_abi.cpp LIBS hc_cut_abi LABELS hardcases)
+
+# Variadic functions are refused at compile time, with a message saying so.
+add_test(NAME hardcases.variadic_refused_at_compile_time
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DMOCKITNOW_NO_GTEST
+          -I${PROJECT_SOURCE_DIR} -I${_hc_dir} ${_hc_dir}/variadic_refused.cpp)
+set_tests_properties(hardcases.variadic_refused_at_compile_time PROPERTIES
+  LABELS hardcases
+  PASS_REGULAR_EXPRESSION "variadic functions cannot be mocked")
+
+# ---- 4.4 optimiser hazards -----------------------------------------------------
+# Always -O2 (also on the debug legs): the hazards are the optimiser's.
+add_library(hc_cut_hazards STATIC cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
+                                  cut/hz_icf_on.cpp)
+target_include_directories(hc_cut_hazards PUBLIC ${_hc_dir} ${_hc_dir}/..)
+target_link_libraries(hc_cut_hazards PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
+mockitnow_instrument(hc_cut_hazards)
+set_source_files_properties(cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
+  PROPERTIES COMPILE_OPTIONS "-O2")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(cut/hz_icf_on.cpp PROPERTIES COMPILE_OPTIONS "-O2;-fipa-icf")
+else()
+  set_source_files_properties(cut/hz_icf_on.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+endif()
+add_library(hc_cut_hazards_plain STATIC cut/hz_plain.cpp)  # not instrumented
+target_include_directories(hc_cut_hazards_plain PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_add_gtest(test_hc_hazards SOURCES test_hazards.cpp
+  LIBS hc_cut_hazards hc_cut_hazards_plain LABELS hardcases)
+
+# ---- 4.5 exceptions --------------------------------------------------------------
+add_library(hc_cut_exc STATIC cut/exc_levels.cpp cut/exc_leaf.cpp)
+target_include_directories(hc_cut_exc PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_exc)
+set_source_files_properties(cut/exc_levels.cpp cut/exc_leaf.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+mockitnow_add_gtest(test_hc_exceptions SOURCES test_exceptions.cpp LIBS hc_cut_exc
+  LABELS hardcases)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # va_list is __va_list_tag[1]; gcc warns about its attributes in templates.
+  target_compile_options(test_hc_abi PRIVATE -Wno-attributes -Wno-ignored-attributes)
+endif()
