@@ -107,9 +107,18 @@ bool ValuesEqual(const D& a, const D& b, bool* comparable) {
     return std::strcmp(a, b) == 0;
   } else if constexpr (std::is_floating_point_v<D>) {
     if (a == b) return true;
-    // NaNs match the same NaN (payload included), and nothing else.
-    return std::isnan(a) && std::isnan(b) &&
-           std::memcmp(&a, &b, ValueBytes<D>()) == 0;
+    // NaNs match the same NaN (sign and payload included), and nothing else.
+    // The quiet bit is not compared: an x87 load or store (i386 copies
+    // floats through st(0)) quiets a signalling NaN, so the recorded copy of
+    // an sNaN argument may differ from the caller's in that bit alone.
+    if (!std::isnan(a) || !std::isnan(b)) return false;
+    unsigned char x[sizeof(D)] = {}, y[sizeof(D)] = {};
+    std::memcpy(x, &a, ValueBytes<D>());
+    std::memcpy(y, &b, ValueBytes<D>());
+    constexpr int kQuiet = std::numeric_limits<D>::digits - 2;  // bit index
+    x[kQuiet / 8] |= static_cast<unsigned char>(1u << (kQuiet % 8));
+    y[kQuiet / 8] |= static_cast<unsigned char>(1u << (kQuiet % 8));
+    return std::memcmp(x, y, ValueBytes<D>()) == 0;
   } else if constexpr (IsComplex<D>::value) {
     // Component-wise with the rule above (operator== never matches a NaN).
     const auto ar = a.real(), br = b.real(), ai = a.imag(), bi = b.imag();

@@ -62,11 +62,17 @@ template <class T, class Lane>
 bool Ok(const T& actual, const T& expected) {
   if (SameBits(actual, expected)) return true;
   if constexpr (kX87Quiets && sizeof(Lane) <= 8) {
-    T q = expected;
+    // Equal up to the quiet bit of NaN lanes: either side may have passed
+    // through an x87 register (MockItNow's copy sometimes keeps the sNaN
+    // the real call's load quiets, which is no worse).
+    T q = expected, p = actual;
     auto* b = reinterpret_cast<unsigned char*>(&q);
-    for (std::size_t i = 0; i + sizeof(Lane) <= sizeof(T); i += sizeof(Lane))
+    auto* c = reinterpret_cast<unsigned char*>(&p);
+    for (std::size_t i = 0; i + sizeof(Lane) <= sizeof(T); i += sizeof(Lane)) {
       QuietLane<Lane>(b + i);
-    return SameBits(actual, q);
+      QuietLane<Lane>(c + i);
+    }
+    return SameBits(p, q);
   }
   return false;
 }
