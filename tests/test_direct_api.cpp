@@ -9,15 +9,11 @@
 #include "test_support.h"
 
 using mockitnow_test::CollectFailures;
+using mockitnow_test::Contains;
 using Kind = MockItNow::Failure::Kind;
 using MockItNow::Any;
 using MockItNow::Matches;
 
-namespace {
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-}  // namespace
 
 TEST(DirectApi, ReturnWithExactValues) {
   MockItNow::Mocker mocker;

@@ -7,13 +7,9 @@
 #include "test_support.h"
 
 using mockitnow_test::CollectFailures;
+using mockitnow_test::Contains;
 using Kind = MockItNow::Failure::Kind;
 
-namespace {
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-}  // namespace
 
 TEST(Exceptions, RecordedThrowReachesTheTestThroughThreeFrames) {
   MockItNow::Mocker mocker;

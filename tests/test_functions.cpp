@@ -11,13 +11,9 @@
 extern "C" void __fentry__();  // MockItNow's thunk
 
 using mockitnow_test::CollectFailures;
+using mockitnow_test::Contains;
 using Kind = MockItNow::Failure::Kind;
 
-namespace {
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-}  // namespace
 
 // ---- an instrumented object of the test executable --------------------------
 

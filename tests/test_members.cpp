@@ -7,22 +7,10 @@
 #include "test_support.h"
 
 using mockitnow_test::CollectFailures;
+using mockitnow_test::UsageMessage;
+using mockitnow_test::Contains;
 using Kind = MockItNow::Failure::Kind;
 
-namespace {
-template <class F>
-std::string UsageMessage(F fn) {
-  try {
-    fn();
-  } catch (const MockItNow::UsageError& e) {
-    return e.what();
-  }
-  return "<no UsageError>";
-}
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-}  // namespace
 
 // ---- static members ----------------------------------------------------------
 

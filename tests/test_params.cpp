@@ -9,12 +9,10 @@
 #include "test_support.h"
 
 using mockitnow_test::CollectFailures;
+using mockitnow_test::Contains;
 using Kind = MockItNow::Failure::Kind;
 
 namespace {
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 const Block kBlock10{{10, 11, 12, 13, 14, 15}};
 }  // namespace
 

@@ -15,11 +15,7 @@
 
 extern "C" void __fentry__();  // MockItNow's thunk
 
-namespace {
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-}  // namespace
+using mockitnow_test::Contains;
 
 TEST(PluginHiddenFentry, TheVisibleFentryIsGlibcs) {
   void* seen = dlsym(RTLD_DEFAULT, "__fentry__");

@@ -34,6 +34,21 @@ class CollectFailures : public MockItNow::Reporter {
   MockItNow::Reporter* previous_;
 };
 
+// Runs `fn`, expects MockItNow::UsageError, returns its message.
+template <class F>
+std::string UsageMessage(F fn) {
+  try {
+    fn();
+  } catch (const MockItNow::UsageError& e) {
+    return e.what();
+  }
+  return "<no UsageError>";
+}
+
+inline bool Contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
 // Replaces every occurrence of `file` with "FILE" so golden text is portable.
 inline std::string Normalize(std::string s, const std::string& file) {
   for (std::size_t p = 0; (p = s.find(file, p)) != std::string::npos;) {
