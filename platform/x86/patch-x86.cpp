@@ -31,6 +31,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdint>
 #include <cstdlib>
@@ -153,10 +154,12 @@ bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
     strict = true;
   }
   if ((a & 7) + 5 <= 8) {
-    auto* word = reinterpret_cast<std::uint64_t*>(a & ~std::uintptr_t{7});
-    std::uint64_t v = __atomic_load_n(word, __ATOMIC_RELAXED);
+    // std::atomic<uint64_t> is 8-aligned even on i386 (where alignof(uint64_t)
+    // is 4 and clang would turn a plain __atomic_store_n into a libatomic call).
+    auto* word = reinterpret_cast<std::atomic<std::uint64_t>*>(a & ~std::uintptr_t{7});
+    std::uint64_t v = word->load(std::memory_order_relaxed);
     std::memcpy(reinterpret_cast<Byte*>(&v) + (a & 7), bytes, 5);
-    __atomic_store_n(word, v, __ATOMIC_SEQ_CST);
+    word->store(v, std::memory_order_seq_cst);
   } else if (k64 && (a & 15) + 5 <= 16) {
     auto* pair = reinterpret_cast<std::uint64_t*>(lo);
     std::uint64_t v[2];
