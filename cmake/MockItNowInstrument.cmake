@@ -31,6 +31,11 @@ function(mockitnow_instrument target)
   endif()
   if(NOT DEFINED MOCKITNOW_BACKEND OR MOCKITNOW_BACKEND STREQUAL "fentry")
     if(MIN_PATCHABLE)
+      if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "mockitnow_instrument(${target} PATCHABLE): not supported "
+                            "with clang on i386 yet (its patched pads fail the tests); "
+                            "use the default -pg -mfentry hook")
+      endif()
       set(_flags -fpatchable-function-entry=5)
     else()
       set(_flags -pg -mfentry)

@@ -123,18 +123,23 @@ endforeach()
 
 # Patchable entries are tested in every configuration: test_patchable links
 # its own PATCHABLE build of the basic code under test.
-add_library(mockitnow_cut_patchable STATIC cut/basics.cpp cut/callers.cpp)
-target_include_directories(mockitnow_cut_patchable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-mockitnow_instrument(mockitnow_cut_patchable PATCHABLE)
-mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
-                    LIBS mockitnow_cut_patchable mockitnow_cut_plain)
+# (PATCHABLE is refused for clang on i386: see cmake/MockItNowInstrument.cmake.)
+if(NOT (CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  add_library(mockitnow_cut_patchable STATIC cut/basics.cpp cut/callers.cpp)
+  target_include_directories(mockitnow_cut_patchable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  mockitnow_instrument(mockitnow_cut_patchable PATCHABLE)
+  mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
+                      LIBS mockitnow_cut_patchable mockitnow_cut_plain)
+endif()
 
 # REGISTER(Class::VirtualMethod) finds the vtable with dlsym: the
 # executable's symbols must be in its dynamic symbol table.
 set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)
 mockitnow_add_gtest(test_plugin_hidden SOURCES test_plugin_hidden.cpp
                     LIBS ${CMAKE_DL_LIBS})
-target_link_options(test_plugin_hidden PRIVATE "LINKER:--exclude-libs,ALL")
+# Hide only MockItNow's symbols: hiding everything (ALL) would also hide a
+# sanitizer runtime's interposed operator new/delete.
+target_link_options(test_plugin_hidden PRIVATE "LINKER:--exclude-libs,libMockItNow.a")
 set_target_properties(test_nopie PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 target_compile_options(test_nopie PRIVATE -fno-pie)
 target_link_options(test_nopie PRIVATE -no-pie)

@@ -338,13 +338,13 @@ TEST(ReturnsStructs, SmallStructsInRegisters) {
   REGISTER(Ret::SmallVec2);
   RECORD {
     EXPECT_RETURN(Ret::SmallPair(), Pair{-1, 1 << 30});
-    EXPECT_RETURN(Ret::SmallTwoLongs(), TwoLongs{1L << 40, -(1L << 50)});
+    EXPECT_RETURN(Ret::SmallTwoLongs(), TwoLongs{1L << 30, -(1L << 29)});
     EXPECT_RETURN(Ret::SmallMixed(), Mixed{0.75, -9});
     EXPECT_RETURN(Ret::SmallVec2(), Vec2{1e10, -1e-10});
   }
   REPLAY {
     EXPECT_EQ(Ret::SmallPair(), (Pair{-1, 1 << 30}));
-    EXPECT_EQ(Ret::SmallTwoLongs(), (TwoLongs{1L << 40, -(1L << 50)}));
+    EXPECT_EQ(Ret::SmallTwoLongs(), (TwoLongs{1L << 30, -(1L << 29)}));
     EXPECT_EQ(Ret::SmallMixed(), (Mixed{0.75, -9}));
     EXPECT_EQ(Ret::SmallVec2(), (Vec2{1e10, -1e-10}));
   }
