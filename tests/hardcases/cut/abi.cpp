@@ -18,7 +18,9 @@ int IntSpill8(int a, int b, int c, int d, int e, int f, int g, int h) {
 long long IntSpill10(long long a, long long b, long long c, long long d, long long e,
                      long long f, long long g, long long h, long long i, long long j) {
   D(a, b, c, d, e, f, g, h, i, j);
-  return a + 2 * b + 3 * c + 4 * d + 5 * e + 6 * f + 7 * g + 8 * h + 9 * i + 10 * j;
+  using U = unsigned long long;  // wraps: the random inputs may overflow
+  return static_cast<long long>(U(a) + 2 * U(b) + 3 * U(c) + 4 * U(d) + 5 * U(e) +
+                                6 * U(f) + 7 * U(g) + 8 * U(h) + 9 * U(i) + 10 * U(j));
 }
 double DoubleSpill10(double a, double b, double c, double d, double e, double f, double g,
                      double h, double i, double j) {
