@@ -112,6 +112,16 @@ std::size_t Hash(const void* p, std::size_t mask) {
 
 std::string Loc(const SourceLoc& l) { return l.file + ":" + std::to_string(l.line); }
 
+// "hz::IcfA" and "&IcfA" name the same function as far as we can tell from
+// the text; "hz::IcfA" and "hz::IcfB" do not.
+std::string UnqualifiedName(const std::string& text) {
+  std::string t;
+  for (char c : text)
+    if (c != ' ' && c != '&' && c != '(' && c != ')') t += c;
+  const std::size_t colon = t.rfind("::");
+  return colon == std::string::npos ? t : t.substr(colon + 2);
+}
+
 }  // namespace
 
 
@@ -139,7 +149,10 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
     if (!s) return nullptr;
   }
   Registration* r = s->Lookup(site);
-  if (!r) return nullptr;
+  if (!r) {
+    s->CloneEntered(site);
+    return nullptr;
+  }
   ts.current = r;
   return r->target;
 }
@@ -251,6 +264,10 @@ Session::~Session() {
     FilterRemove(reg->site);
     if (reg->pad) DisarmPad(reg->pad);  // the NOPs are back
   }
+  for (auto& c : clones_) {
+    FilterRemove(c.site);
+    if (c.pad) DisarmPad(c.pad);
+  }
   if (!regs_.empty()) {
     --g_active_sessions;
     UpdateActive();
@@ -283,6 +300,41 @@ Registration* Session::Lookup(const void* site) const {
   for (std::size_t i = Hash(site, mask);; i = (i + 1) & mask) {
     if (table_[i].first == site) return table_[i].second;
     if (!table_[i].first) return nullptr;
+  }
+}
+
+void Session::CloneEntered(const void* site) {
+  for (CloneWatch& c : clones_) {
+    if (c.site != site || c.reported) continue;
+    // F's body (called through) calling its `.part` clone is F running,
+    // not a bypass.
+    if (TS().running == c.of) return;
+    GuardScope guard;
+    c.reported = true;
+    ReportUsage("MockItNow: " + c.symbol + " ran for real: gcc copied " + c.of->name +
+                    " (registered at " + Loc(c.of->loc) +
+                    ") and a caller in its translation unit called the copy, which "
+                    "bypasses the mock. Mark the function MOCKITNOW_MOCKABLE, or build "
+                    "the code under test with -fno-ipa-cp-clone -fno-partial-inlining "
+                    "(mockitnow_instrument adds both)",
+                c.of->loc.file.c_str(), c.of->loc.line);
+    return;
+  }
+}
+
+// Watches the hook sites of gcc's clones of `reg` (see CloneEntered).
+void Session::WatchClones(const Registration* reg) {
+  CodeSymbol code;
+  if (!LookupCodeSymbol(reg->entry, &code)) return;
+  for (const CodeClone& clone : code.clones) {
+    EntryInfo info = DecodeEntry(clone.entry);
+    if (!info.site) continue;  // no hook: nothing of it can be intercepted
+    std::string pad_error;
+    if (info.pad && !ArmPad(info, &pad_error)) continue;
+    std::string suffix = clone.symbol.substr(code.symbol.size());  // ".constprop.0"
+    clones_.push_back({info.site, info.pad, reg,
+                       reg->name + " [clone " + suffix + "]", false});
+    FilterAdd(info.site);
   }
 }
 
@@ -333,6 +385,18 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
                        " with a different signature (identical code folding, or a "
                        "wrong cast?)");
     }
+    CodeSymbol code;
+    if (!what.empty() && !existing->text.empty() &&
+        UnqualifiedName(what) != UnqualifiedName(existing->text) &&
+        LookupCodeSymbol(info.entry, &code) && !code.aliases.empty()) {
+      throw UsageError("MockItNow: " + name + " at " + file + ":" + std::to_string(line) +
+                       " is the same code as " + existing->name + " registered at " +
+                       Loc(existing->loc) +
+                       ": identical code folding (gcc -fipa-icf, or the linker's "
+                       "--icf) merged them, so one mock would answer for both. Build the "
+                       "code under test with -fno-ipa-icf (mockitnow_instrument adds it) "
+                       "and link the test without --icf");
+    }
     if (!reuse) {
       ReportUsage("MockItNow: " + name + " is registered twice: first at " +
                       Loc(existing->loc) + "; the second REGISTER is ignored",
@@ -353,6 +417,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->site = info.site;
   reg->target = sig.target;
   reg->name = name;
+  reg->text = what;
   reg->signature = sig.signature;
   reg->is_noexcept = sig.is_noexcept;
   reg->is_member = sig.is_member;
@@ -369,6 +434,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
     UpdateActive();
   }
   regs_.push_back(std::move(reg));
+  WatchClones(raw);
   return raw;
 }
 

@@ -53,8 +53,11 @@ function(mockitnow_instrument target)
   endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # Identical code folding would make two functions one, so mocking one
-    # would mock both.
-    list(APPEND _flags -fno-ipa-icf)
+    # would mock both. Clones (F.constprop.N for constant arguments at -O3,
+    # F.part.N after partial inlining) are called by F's same-TU callers
+    # instead of F and would bypass its mock (MockItNow reports it if they
+    # are made anyway; docs/hazards.md).
+    list(APPEND _flags -fno-ipa-icf -fno-ipa-cp-clone -fno-partial-inlining)
   endif()
   list(APPEND _flags -fno-lto)
   if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND

@@ -36,4 +36,6 @@ else()
   message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND must be fentry or "
                       "instrument-functions, not '${MOCKITNOW_BACKEND}'")
 endif()
+# Symbols and compiler clones, per object format (ELF on every port so far).
+list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/symbols-elf.cpp)
 message(STATUS "MockItNow: port ${MOCKITNOW_ABI}, backend ${MOCKITNOW_BACKEND}")

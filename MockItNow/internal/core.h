@@ -52,6 +52,7 @@ struct Registration {
   const unsigned char* pad = nullptr;  // patchable pad armed for this one
   void* target = nullptr;              // the typed trampoline
   std::string name;                    // "Inventory::Reserve(int, std::string const&)"
+  std::string text;                    // as written in REGISTER: "inv::Reserve"
   const std::type_info* signature = nullptr;
   bool is_noexcept = false;
   bool is_member = false;
@@ -143,6 +144,9 @@ struct ThreadState {
   // Hooks that run inside the body (instrument-functions, site == entry):
   // call-through lets exactly one entry of this function run for real.
   const void* bypass = nullptr;
+  // The registration whose real body this thread is running (call-through),
+  // innermost; its own calls into its clones are not a bypass.
+  const Registration* running = nullptr;
   // Decided in the hook, performed by the no-argument target.
   struct NoArgsCall {
     Registration* reg = nullptr;
@@ -160,6 +164,21 @@ inline ThreadState& TS() {
 
 // Keeps MockItNow's own code (and whatever instrumented inline code it
 // reaches) from being intercepted.
+// Marks `reg`'s real body as running on this thread (call-through).
+class RunningScope {
+ public:
+  explicit RunningScope(const Registration* reg) : ts_(TS()), old_(ts_.running) {
+    ts_.running = reg;
+  }
+  ~RunningScope() { ts_.running = old_; }
+  RunningScope(const RunningScope&) = delete;
+  RunningScope& operator=(const RunningScope&) = delete;
+
+ private:
+  ThreadState& ts_;
+  const Registration* old_;
+};
+
 class GuardScope {
  public:
   GuardScope() : ts_(TS()), old_(ts_.guard) { ts_.guard = true; }
@@ -224,6 +243,10 @@ class Session {
                                 bool reuse);
   Registration* Find(const void* fn) const;
   Registration* Lookup(const void* site) const;  // O(1), the dispatcher's
+  // The dispatcher found no registration at `site`: if it is the entry of a
+  // compiler clone of a registered function, called from outside that
+  // function, the mock was bypassed: report it (once per clone).
+  void CloneEntered(const void* site);
 
   void AddRecorded(std::unique_ptr<ExpectationBase> e);
   void AddDirect(std::unique_ptr<ExpectationBase> e, bool in_order);
@@ -255,6 +278,7 @@ class Session {
 
  private:
   void Insert(Registration* reg);
+  void WatchClones(const Registration* reg);
   ExpectationBase* Default(Registration* reg);
 
   std::vector<std::unique_ptr<Registration>> regs_;
@@ -268,6 +292,16 @@ class Session {
   // Open-addressing hash table, site -> registration.
   std::vector<std::pair<const void*, Registration*>> table_;
   std::size_t table_used_ = 0;
+  // gcc clones of registered functions (`F.constprop.0`, `F.part.0`): their
+  // own hook sites, watched so that a call that bypasses F's mock is told.
+  struct CloneWatch {
+    const void* site;
+    const unsigned char* pad;          // armed patchable pad, or null
+    const Registration* of;
+    std::string symbol;                // demangled, "F(int) [clone .constprop.0]"
+    bool reported;
+  };
+  std::vector<CloneWatch> clones_;
 };
 
 void SetAllThreadsSession(Session* s, bool on);

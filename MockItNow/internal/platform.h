@@ -19,6 +19,8 @@
 //   4. `ArmPad()` / `DisarmPad()`: patch a pad into the hook call and back
 //      (reference-counted; the NOPs return when the last user disarms).
 //   5. `RefuseSignature()`: why the backend cannot mock a signature, or "".
+// Per object-file format (platform/elf/): `LookupCodeSymbol()`, the symbol
+// at a function's entry and the compiler's clones of it.
 // The instrument-functions backend (platform/x86/cyg-x86.cpp) replaces 1, 3
 // and 5: its hook runs after the prologue, keys registrations by the
 // function's entry (site == entry) and call-through sets a one-shot bypass.
@@ -26,8 +28,10 @@
 #ifndef MOCKITNOW_INTERNAL_PLATFORM_H_
 #define MOCKITNOW_INTERNAL_PLATFORM_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 extern "C" {
 // Non-zero while any Mocker has a registration: the thunk's whole fast path.
@@ -72,6 +76,26 @@ bool IsArmedPad(const unsigned char* pad);
 struct SignatureInfo;
 // Implemented by the backend: non-empty = this signature cannot be mocked.
 std::string RefuseSignature(const SignatureInfo& sig);
+
+// A function's symbol and gcc's copies of it under suffixed local names
+// (`F.constprop.N`, `F.part.N`, `F.isra.N`), which its callers in the same
+// translation unit may call instead of F.
+struct CodeClone {
+  const void* entry;
+  std::string symbol;  // mangled, with the suffix
+};
+struct CodeSymbol {
+  std::string symbol;  // mangled
+  const void* begin = nullptr;
+  std::size_t size = 0;
+  std::vector<CodeClone> clones;
+  // Other symbols at the same address: aliases, constructor variants, or
+  // functions merged by identical code folding.
+  std::vector<std::string> aliases;
+};
+// Implemented by platform/<object format>: false if no symbol starts at
+// `fn` (stripped binary, or not a function entry).
+bool LookupCodeSymbol(const void* fn, CodeSymbol* out);
 
 // Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
 void PlatformInit();

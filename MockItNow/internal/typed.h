@@ -647,6 +647,7 @@ class TypedExpectation : public ExpectationBase {
     using Fn = typename ConvFn<C, R, P...>::type;
     Fn body = reinterpret_cast<Fn>(const_cast<unsigned char*>(reg->site));
     UnguardScope unguard;
+    RunningScope running(reg);
     // A hook inside the body (site == entry) would take this call again.
     if (reg->site == reg->entry) TS().bypass = reg->entry;
     return std::apply([&](auto&... a) -> R { return body(static_cast<P&&>(a)...); },

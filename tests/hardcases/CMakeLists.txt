@@ -64,7 +64,7 @@ set_tests_properties(hardcases.variadic_refused_at_compile_time PROPERTIES
 # ---- 4.4 optimiser hazards -----------------------------------------------------
 # Always -O2 (also on the debug legs): the hazards are the optimiser's.
 add_library(hc_cut_hazards STATIC cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
-                                  cut/hz_icf_on.cpp)
+                                  cut/hz_icf_on.cpp cut/hz_clones_on.cpp)
 target_include_directories(hc_cut_hazards PUBLIC ${_hc_dir} ${_hc_dir}/..)
 target_link_libraries(hc_cut_hazards PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
 mockitnow_instrument(hc_cut_hazards)
@@ -72,13 +72,27 @@ set_source_files_properties(cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
   PROPERTIES COMPILE_OPTIONS "-O2")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(cut/hz_icf_on.cpp PROPERTIES COMPILE_OPTIONS "-O2;-fipa-icf")
+  set_source_files_properties(cut/hz_clones_on.cpp PROPERTIES
+    COMPILE_OPTIONS "-O2;-fipa-cp-clone;-fpartial-inlining")
 else()
   set_source_files_properties(cut/hz_icf_on.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+  set_source_files_properties(cut/hz_clones_on.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 endif()
 add_library(hc_cut_hazards_plain STATIC cut/hz_plain.cpp)  # not instrumented
 target_include_directories(hc_cut_hazards_plain PUBLIC ${_hc_dir} ${_hc_dir}/..)
 mockitnow_add_gtest(test_hc_hazards SOURCES test_hazards.cpp
   LIBS hc_cut_hazards hc_cut_hazards_plain LABELS hardcases)
+
+# Identical code folding by the linker: gold --icf=all folds functions in
+# their own sections even when the compiler did not, so two registered
+# functions are one address and MockItNow must refuse the second.
+add_library(hc_cut_icf_link STATIC cut/hz_icf_link.cpp)
+target_include_directories(hc_cut_icf_link PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_instrument(hc_cut_icf_link)
+target_compile_options(hc_cut_icf_link PRIVATE -O2 -ffunction-sections)
+mockitnow_add_gtest(test_hc_icf_linked SOURCES test_icf_linked.cpp LIBS hc_cut_icf_link
+  LABELS hardcases)
+target_link_options(test_hc_icf_linked PRIVATE -fuse-ld=gold -Wl,--icf=all)
 
 # ---- 4.5 exceptions --------------------------------------------------------------
 add_library(hc_cut_exc STATIC cut/exc_levels.cpp cut/exc_leaf.cpp)

@@ -4,6 +4,7 @@
 // (abi_check.h). Variadic functions are refused at compile time; see
 // VariadicIsRefusedAtCompileTime and the variadic_refused ctest.
 #include <climits>
+#include <stdexcept>
 #include <cstdarg>
 #include <string>
 
@@ -201,6 +202,35 @@ TEST(HardcasesAbi, TailCalledFunction) {
   EXPECT_EQ(TailOuter(7), 80);   // call-through from a tail-called hook
   EXPECT_EQ(TailOuter(9), -10);
 }
+// The same through RECORD/REPLAY: recorded calls of the tail-called
+// function are matched, answered and called through from the jmp.
+TEST(HardcasesAbi, TailCalledFunctionRecordReplay) {
+  MockItNow::Mocker mocker;
+  REGISTER(hcabi::TailInner);
+  RECORD {
+    EXPECT_RETURN(hcabi::TailInner(6), -60);
+    EXPECT_CALL_THROUGH(hcabi::TailInner(8));
+    EXPECT_THROW(hcabi::TailInner(10), std::runtime_error("tail"));
+  }
+  REPLAY {
+    EXPECT_EQ(TailOuter(5), -60);
+    EXPECT_EQ(TailOuter(7), 80);
+    EXPECT_EQ(hcabi::g_inner_digest, hcabi::Digest(8));  // the real body ran
+    EXPECT_THROW(TailOuter(9), std::runtime_error);
+  }
+}
+TEST(HardcasesAbi, TailCalledFunctionWrongArgumentIsReported) {
+  mockitnow_test::CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(hcabi::TailInner);
+    RECORD { EXPECT_RETURN(hcabi::TailInner(6), -60); }
+    REPLAY { TailOuter(6); }  // TailInner(7)
+  }
+  ASSERT_FALSE(failures.failures.empty());
+  EXPECT_TRUE(mockitnow_test::Contains(failures.All(), "hcabi::TailInner(int)")) << failures.All();
+  EXPECT_TRUE(mockitnow_test::Contains(failures.All(), "7")) << failures.All();
+}
 TEST(HardcasesAbi, TailCaller) { HC_FREE(TailOuter, -1, 41); }
 // TailSret passes its own sret pointer on to PassS32 (jmp on clang, a call
 // on gcc 12): the mock must write the caller's return slot.
@@ -208,6 +238,19 @@ TEST(HardcasesAbi, TailCallWithSret) {
   MockItNow::Mocker mocker;
   MOCKITNOW_EXPECT_CALL(hcabi::PassS32).Return(s32(-5));
   EXPECT_TRUE(TailSret(1) == s32(-5));
+}
+TEST(HardcasesAbi, TailCallWithSretRecordReplay) {
+  const S32 real = TailSret(2);
+  MockItNow::Mocker mocker;
+  REGISTER(hcabi::PassS32);
+  RECORD {
+    EXPECT_RETURN(hcabi::PassS32(S32{1, 1, 1, 1}, S32{1, 2, 3, 4}), s32(-5));
+    EXPECT_CALL_THROUGH(hcabi::PassS32(S32{2, 2, 2, 2}, S32{1, 2, 3, 4}));
+  }
+  REPLAY {
+    EXPECT_TRUE(TailSret(1) == s32(-5));
+    EXPECT_TRUE(TailSret(2) == real);
+  }
 }
 
 // ---- recursion ----------------------------------------------------------------

@@ -147,22 +147,95 @@ TEST(HardcasesHazards, InferredNothrowRuleMockable) {
   }
 }
 
-// ---- gcc clones (partial inlining: `Split(int) [clone .part.0]`) -------------
-TEST(HardcasesHazards, CloneOfBodyPlainIsCompilersChoice) {
+// ---- gcc clones: `.part` (partial inlining), `.constprop` (IPA-CP), `.isra` --
+// The rule: mockitnow_instrument adds -fno-ipa-cp-clone -fno-partial-inlining
+// (gcc), so Split, built with it, has no clone and its callers reach the mock.
+TEST(HardcasesHazards, CloneRuleInstrumentFlags) {
   MockItNow::Mocker mocker;
   REGISTER(hz::Split).DefaultReturn(-1);
   RECORD {}
-  REPLAY {
-    const int r = hz::SplitCaller(3);
-    Observed("gcc .part/.constprop/.isra clone", r == -2,
-             "SplitCaller(3) = " + std::to_string(r));
-  }
+  REPLAY { EXPECT_EQ(hz::SplitCaller(3), -2); }
 }
 TEST(HardcasesHazards, CloneRuleMockable) {
   MockItNow::Mocker mocker;
   REGISTER(hz::SplitM).DefaultReturn(-1);
   RECORD {}
   REPLAY { EXPECT_EQ(hz::SplitCallerM(3), -2); }
+}
+
+namespace {
+// With cloning put back (hz_clones_on.cpp) gcc makes the clone and the
+// same-TU callers call it: the mock is bypassed, and MockItNow must say so
+// naming the clone. clang 14 makes no such clones: the mock is reached.
+void ExpectCloneBypassReported(int result, int mocked_result, const CollectFailures& failures,
+                               const char* clone) {
+#if defined(__GNUC__) && !defined(__clang__)
+  EXPECT_NE(result, mocked_result) << "gcc made no " << clone << " clone: the test lost its case";
+  ASSERT_EQ(failures.failures.size(), 1u) << failures.All();
+  EXPECT_EQ(failures.failures[0].kind, Kind::kUsage);
+  const std::string& m = failures.failures[0].message;
+  EXPECT_TRUE(mockitnow_test::Contains(m, std::string("[clone ") + clone)) << m;
+  EXPECT_TRUE(mockitnow_test::Contains(m, "bypasses the mock")) << m;
+  EXPECT_TRUE(mockitnow_test::Contains(m, "-fno-ipa-cp-clone -fno-partial-inlining")) << m;
+#else
+  (void)clone;
+  EXPECT_EQ(result, mocked_result);
+  EXPECT_TRUE(failures.failures.empty()) << failures.All();
+#endif
+}
+}  // namespace
+
+// Registers `fn` returning -1, runs `calls` (which returns what the first
+// same-TU caller returned) in REPLAY, and checks the outcome.
+template <class Fn, class Calls>
+void CheckCloneCase(const char* hazard, Fn* fn, const char* fn_name, Calls calls,
+                    int mocked_result, const char* clone) {
+  CollectFailures failures;
+  int r = 0;
+  {
+    MockItNow::Mocker mocker;
+    mocker.Register(fn, fn_name, __FILE__, __LINE__).DefaultReturn(-1);
+    RECORD {}
+    REPLAY { r = calls(); }
+  }
+  Observed(hazard, r == mocked_result, "first caller returned " + std::to_string(r));
+  ExpectCloneBypassReported(r, mocked_result, failures, clone);
+}
+
+TEST(HardcasesHazards, PartialInliningCloneIsReported) {
+  CheckCloneCase("gcc .part clone (partial inlining)", &hz::SplitOn, "hz::SplitOn", [] {
+    const int r = hz::SplitOnCaller(3);  // -2 if mocked
+    hz::SplitOnCaller(4);                // reported once per clone, not per call
+    return r;
+  }, -2, ".part.");
+}
+TEST(HardcasesHazards, ConstantPropagationCloneIsReported) {
+  CheckCloneCase("gcc .constprop clone (IPA-CP)", &hz::Spec, "hz::Spec", [] {
+    const int r = hz::SpecCallerA(2);
+    EXPECT_EQ(hz::Spec(2, 7), -1);  // a direct call reaches the mock
+    return r;
+  }, -1, ".constprop.");
+}
+// F calling its own `.part` clone is F's body running (here: called through),
+// not a bypass: nothing is reported and the real result comes back.
+TEST(HardcasesHazards, FunctionCallingItsOwnCloneIsNotReported) {
+  const int real = hz::SplitOn(3);
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(hz::SplitOn).DefaultCallOriginal();
+    RECORD {}
+    REPLAY { EXPECT_EQ(hz::SplitOn(3), real); }
+  }
+  EXPECT_TRUE(failures.failures.empty()) << failures.All();
+}
+// IPA-SRA (`.isra`) only rewrites functions no other TU can call; a function
+// a test can REGISTER keeps its signature, so the mock is reached.
+TEST(HardcasesHazards, IsraCloneIsNotMadeOfAnExternalFunction) {
+  MockItNow::Mocker mocker;
+  REGISTER(hz::Sra).DefaultReturn(-7);
+  RECORD {}
+  REPLAY { EXPECT_EQ(hz::SraCaller(1), -7); }
 }
 
 // ---- recursion turned into a loop ---------------------------------------------

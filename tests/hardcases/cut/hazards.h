@@ -45,6 +45,18 @@ int SplitM(int x);
 int SplitCallerM(int x);
 int Heavy(int x);  // other TU
 
+// The same with gcc's cloning put back (hz_clones_on.cpp): calls into
+// `.part` / `.constprop` clones bypass the mock and are reported.
+int SplitOn(int x);
+int SplitOnCaller(int x);        // SplitOn(x) + SplitOn(x + 1)
+extern int g_spec_bias;
+int Spec(int x, int k);          // sum over i < k of x * i + g_spec_bias * k
+int SpecCallerA(int x);          // Spec(x, 7)
+int SpecCallerB(int x);          // Spec(x + 1, 7) + 1
+struct SraBig { int a, b, c, d, e, f; };
+int Sra(const SraBig& b, int unused);  // b.a * 3 + b.c
+int SraCaller(int x);                  // Sra({x, 2, x + 1, ...}, 9)
+
 // Self-recursion turned into a loop.
 int FactPlain(int n);
 int FactM(int n);
@@ -55,6 +67,9 @@ int IcfA(int x);
 int IcfB(int x);
 int IcfOnA(int x);
 int IcfOnB(int x);
+// Folded by the linker (gold --icf=all) in test_hc_icf_linked.
+int IcfLinkA(int x);        // x * 7 + 3
+int IcfLinkB(int x);        // x * 7 + 3
 
 // A header-inline function: every TU that uses it emits a copy, the linker
 // keeps one (instrumented or not, depending on link order).

@@ -1,0 +1,169 @@
+// ELF symbol tables of the loaded program and libraries: which function
+// symbol starts at an address, and which compiler clones of it exist.
+//
+// gcc copies a function under a suffixed local name: `F.constprop.N` (IPA-CP
+// specialised for constant arguments, -O3 / -fipa-cp-clone), `F.part.N` (the
+// body after partial inlining), `F.isra.N` (scalar replacement of aggregate
+// parameters). Callers in F's translation unit may call a clone directly, so
+// a mock of F is bypassed. Registration asks here for F's clones so that the
+// dispatcher can report a clone that runs (Session.cpp). Only `.symtab` has
+// local symbols (`.dynsym` does not), so the file itself is read, once per
+// loaded object; a stripped binary simply has no clones to report.
+#include <dlfcn.h>
+#include <elf.h>
+#include <fcntl.h>
+#include <link.h>  // ElfW, struct link_map
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "MockItNow/internal/platform.h"
+
+namespace MockItNow {
+namespace internal {
+namespace {
+
+struct Sym {
+  std::uintptr_t address;  // run-time address
+  std::size_t size;
+  std::string name;        // mangled, with gcc's clone suffixes
+};
+
+// The function symbols of one loaded object, sorted by address.
+struct ObjectSymbols {
+  std::vector<Sym> syms;
+  // Clone symbols by the name they were cloned from ("F" for "F.part.0").
+  std::unordered_map<std::string, std::vector<const Sym*>> clones;
+};
+
+bool IsCloneSuffix(const std::string& suffix) {
+  for (const char* kind : {".constprop.", ".part.", ".isra."}) {
+    if (suffix.find(kind) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// Reads the FUNC symbols of `path`'s .symtab, relocated by `bias`.
+void ReadSymtab(const char* path, std::uintptr_t bias, ObjectSymbols* out) {
+  int fd = ::open(path, O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;
+  struct stat st;
+  if (::fstat(fd, &st) != 0 || st.st_size < static_cast<off_t>(sizeof(ElfW(Ehdr)))) {
+    ::close(fd);
+    return;
+  }
+  const std::size_t len = static_cast<std::size_t>(st.st_size);
+  void* map = ::mmap(nullptr, len, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) return;
+  const auto* base = static_cast<const unsigned char*>(map);
+  const auto* eh = reinterpret_cast<const ElfW(Ehdr)*>(base);
+  auto in_file = [&](std::size_t off, std::size_t n) { return off <= len && n <= len - off; };
+  if (std::memcmp(eh->e_ident, ELFMAG, SELFMAG) == 0 && eh->e_shentsize == sizeof(ElfW(Shdr)) &&
+      in_file(eh->e_shoff, std::size_t{eh->e_shnum} * sizeof(ElfW(Shdr)))) {
+    const auto* sh = reinterpret_cast<const ElfW(Shdr)*>(base + eh->e_shoff);
+    // l_addr is 0 for ET_EXEC (absolute addresses) and the load bias of
+    // PIEs and libraries.
+    const std::uintptr_t reloc = bias;
+    for (unsigned i = 0; i < eh->e_shnum; ++i) {
+      if (sh[i].sh_type != SHT_SYMTAB || sh[i].sh_link >= eh->e_shnum) continue;
+      const ElfW(Shdr)& strs = sh[sh[i].sh_link];
+      if (!in_file(sh[i].sh_offset, sh[i].sh_size) || !in_file(strs.sh_offset, strs.sh_size))
+        continue;
+      const auto* sym = reinterpret_cast<const ElfW(Sym)*>(base + sh[i].sh_offset);
+      const std::size_t n = sh[i].sh_size / sizeof(ElfW(Sym));
+      const char* names = reinterpret_cast<const char*>(base + strs.sh_offset);
+      for (std::size_t k = 0; k < n; ++k) {
+        if ((sym[k].st_info & 0xf) != STT_FUNC || sym[k].st_shndx == SHN_UNDEF ||
+            sym[k].st_name >= strs.sh_size)
+          continue;
+        const char* name = names + sym[k].st_name;
+        out->syms.push_back({reloc + sym[k].st_value, sym[k].st_size,
+                             std::string(name, strnlen(name, strs.sh_size - sym[k].st_name))});
+      }
+    }
+  }
+  ::munmap(map, len);
+  std::sort(out->syms.begin(), out->syms.end(),
+            [](const Sym& a, const Sym& b) { return a.address < b.address; });
+  for (const Sym& s : out->syms) {
+    const std::size_t dot = s.name.find('.');
+    if (dot != std::string::npos && dot > 0 && IsCloneSuffix(s.name.substr(dot)))
+      out->clones[s.name.substr(0, dot)].push_back(&s);
+  }
+}
+
+std::mutex g_mutex;
+// Keyed by load bias and path: a plugin dlclose()d and loaded again
+// elsewhere is read again.
+using CacheKey = std::pair<std::uintptr_t, std::string>;
+std::map<CacheKey, std::unique_ptr<ObjectSymbols>>& Cache() {
+  static auto* cache = new std::map<CacheKey, std::unique_ptr<ObjectSymbols>>;
+  return *cache;
+}
+
+// The symbols of the object that contains `address` (read on first use).
+const ObjectSymbols* SymbolsAt(const void* address) {
+  Dl_info dl;
+  struct link_map* lm = nullptr;
+  if (!dladdr1(address, &dl, reinterpret_cast<void**>(&lm), RTLD_DL_LINKMAP) || !lm)
+    return nullptr;
+  // The main program has an empty l_name (its dli_fname is argv[0], which
+  // may be relative or gone): the kernel's link is always right.
+  const std::string path = (lm->l_name && *lm->l_name) ? lm->l_name : "/proc/self/exe";
+  const auto bias = static_cast<std::uintptr_t>(lm->l_addr);
+  std::lock_guard<std::mutex> lock(g_mutex);
+  auto& slot = Cache()[{bias, path}];
+  if (!slot) {
+    slot = std::make_unique<ObjectSymbols>();
+    ReadSymtab(path.c_str(), bias, slot.get());
+  }
+  return slot.get();
+}
+
+}  // namespace
+
+bool LookupCodeSymbol(const void* fn, CodeSymbol* out) {
+  const ObjectSymbols* obj = SymbolsAt(fn);
+  if (!obj) return false;
+  const auto at = reinterpret_cast<std::uintptr_t>(fn);
+  const Sym* found = nullptr;
+  for (auto it = std::lower_bound(obj->syms.begin(), obj->syms.end(), at,
+                                  [](const Sym& s, std::uintptr_t a) { return s.address < a; });
+       it != obj->syms.end() && it->address == at; ++it) {
+    // Several names may share the address (aliases); prefer one without a
+    // suffix, the name callers use.
+    if (!found || (found->name.find('.') != std::string::npos &&
+                   it->name.find('.') == std::string::npos))
+      found = &*it;
+  }
+  if (!found) return false;
+  out->aliases.clear();
+  for (auto it = std::lower_bound(obj->syms.begin(), obj->syms.end(), at,
+                                  [](const Sym& s, std::uintptr_t a) { return s.address < a; });
+       it != obj->syms.end() && it->address == at; ++it) {
+    if (&*it != found && it->name != found->name) out->aliases.push_back(it->name);
+  }
+  out->symbol = found->name;
+  out->begin = fn;
+  out->size = found->size;
+  out->clones.clear();
+  auto it = obj->clones.find(found->name);
+  if (it != obj->clones.end()) {
+    for (const Sym* s : it->second)
+      if (s->address != at) out->clones.push_back({reinterpret_cast<const void*>(s->address), s->name});
+  }
+  return true;
+}
+
+}  // namespace internal
+}  // namespace MockItNow
