@@ -227,6 +227,9 @@ struct SignatureInfo {
   std::size_t ret_size;            // 0 for void
   bool ret_is_class;               // class or union returned by value
   bool ret_trivially_copyable;
+  // Bytes of the widest GCC vector type (__m128, __m256d, __m512 ...)
+  // passed or returned by value; 0 if none.
+  std::size_t max_vector_size;
   int (*no_args_decide)(Registration*);
   void* no_args_target;
 };

@@ -1019,6 +1019,26 @@ std::string PrettyParams() {
   return s;
 }
 
+// sizeof(T) if T, taken by value, is a GCC vector type (neither scalar,
+// class, union nor array), else 0.
+template <class T>
+constexpr std::size_t VectorBytes() {
+  using U = std::remove_cv_t<T>;
+  if constexpr (std::is_void_v<U> || std::is_reference_v<T> || std::is_scalar_v<U> ||
+                std::is_class_v<U> || std::is_union_v<U> || std::is_array_v<U> ||
+                std::is_function_v<U>) {
+    return 0;
+  } else {
+    return sizeof(U);
+  }
+}
+template <class R, class... A>
+constexpr std::size_t MaxVectorBytes(R (*)(A...)) {
+  std::size_t m = VectorBytes<R>();
+  ((m = VectorBytes<A>() > m ? VectorBytes<A>() : m), ...);
+  return m;
+}
+
 // CC is only there to be mangled: clang 14 gives regparm/thiscall and
 // default-convention instantiations the same symbol (see callconv.h).
 template <class F, CallConv CC = FnTraits<F>::kConv>
@@ -1042,6 +1062,8 @@ SignatureInfo MakeSignatureInfo() {
     info.ret_is_class = std::is_class_v<R> || std::is_union_v<R>;
     info.ret_trivially_copyable = std::is_trivially_copyable_v<R>;
   }
+  info.max_vector_size =
+      MaxVectorBytes(static_cast<typename Tr::UserSig*>(nullptr));
   info.no_args_decide = &Tr::T::Decide;
   info.no_args_target = reinterpret_cast<void*>(&Tr::T::Finish);
   return info;

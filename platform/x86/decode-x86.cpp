@@ -181,9 +181,5 @@ EntryInfo DecodeEntry(const void* fn) {
   return info;
 }
 
-// -pg -mfentry sees every argument and the hidden result pointer: any
-// signature FnTraits accepts can be mocked.
-std::string RefuseSignature(const SignatureInfo&) { return {}; }
-
 }  // namespace internal
 }  // namespace MockItNow

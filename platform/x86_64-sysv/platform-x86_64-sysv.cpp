@@ -6,6 +6,9 @@
 // AVX-512 would fault.
 #include <cpuid.h>
 
+#include <string>
+
+#include "MockItNow/internal/core.h"
 #include "MockItNow/internal/platform.h"
 
 extern "C" {
@@ -37,6 +40,10 @@ void PlatformInit() {
     mockitnow_vector_mode = 2;  // AVX-512F with opmask/zmm state enabled
   }
 }
+
+// -pg -mfentry sees every argument register (zmm0-7 in full with AVX-512)
+// and the hidden result pointer: any signature FnTraits accepts can be mocked.
+std::string RefuseSignature(const SignatureInfo&) { return {}; }
 
 const char* PlatformName() { return "x86_64-sysv"; }
 

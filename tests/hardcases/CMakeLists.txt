@@ -17,12 +17,11 @@ endif()
 # ---- 4.1 floating point --------------------------------------------------------
 add_library(hc_cut_fp STATIC cut/fp.cpp cut/fp_avx.cpp)
 set_source_files_properties(cut/fp_avx.cpp PROPERTIES COMPILE_OPTIONS "-mavx")
-if(_hc_64)
-  # __m512d: x86-64 only here (AVX-512 state exists in 32-bit mode too, but
-  # the i386 leg runs under qemu, which has no AVX-512).
-  target_sources(hc_cut_fp PRIVATE cut/fp_avx512.cpp)
-  set_source_files_properties(cut/fp_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
-endif()
+# __m512d: run on x86-64 when the CPU has AVX-512F; on i386 (whose thunk
+# does not keep zmm registers) registering it must be refused, so it is
+# built there too but never called (qemu-i386 has no AVX-512).
+target_sources(hc_cut_fp PRIVATE cut/fp_avx512.cpp)
+set_source_files_properties(cut/fp_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 target_include_directories(hc_cut_fp PUBLIC ${_hc_dir} ${_hc_dir}/..)
 mockitnow_instrument(hc_cut_fp)
 
@@ -39,6 +38,10 @@ endif()
 set_source_files_properties(fp_avx_driver.cpp PROPERTIES COMPILE_OPTIONS "-mavx")
 mockitnow_add_gtest(test_hc_fp SOURCES ${_hc_fp_srcs} LIBS hc_cut_fp LABELS hardcases)
 target_include_directories(test_hc_fp PRIVATE ${_hc_dir} ${_hc_dir}/..)
+if(NOT _hc_64)
+  # The i386 refusal test names a 64-byte vector signature without -mavx512f.
+  set_source_files_properties(test_fp.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
+endif()
 
 # ---- 4.2 FP environment --------------------------------------------------------
 add_library(hc_cut_fpenv STATIC cut/fpenv.cpp)

@@ -100,8 +100,18 @@ TEST(HardcasesFp, M512d) {
   }
   Expect(hc::RunM512d(hc::PatternCount()), "__m512d");
 #else
-  std::printf("[ hardcases ] __m512d is an x86-64 test here (not built for this ABI)\n");
-  GTEST_SKIP() << "__m512d not built for this ABI";
+  // i386: the thunk keeps ymm0-2, not zmm0-2, so registering a function
+  // that takes __m512d by value must be refused (never a clobbered upper
+  // half). Only registered, never called: this leg's CPU (qemu) has no
+  // AVX-512. Declared with GCC's own vector type, mangled as __m512d.
+  typedef double V8d __attribute__((vector_size(64)));
+  V8d hc_pick_m512d(V8d, V8d, int);
+  MockItNow::Mocker mocker;
+  const std::string m = mockitnow_test::UsageMessage([] { REGISTER(hc_pick_m512d); });
+  std::printf("[ hardcases ] __m512d on i386: %s\n", m.c_str());
+  EXPECT_TRUE(mockitnow_test::Contains(m, "cannot mock hc_pick_m512d")) << m;
+  EXPECT_TRUE(mockitnow_test::Contains(m, "64-byte vector")) << m;
+  EXPECT_TRUE(mockitnow_test::Contains(m, "zmm")) << m;
 #endif
 }
 

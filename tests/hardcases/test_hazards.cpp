@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "MockItNow/internal/platform.h"  // LookupCodeSymbol: which clones exist
 #include "cut/hazards.h"
 #include "test_support.h"
 
@@ -150,11 +151,25 @@ TEST(HardcasesHazards, InferredNothrowRuleMockable) {
 // ---- gcc clones: `.part` (partial inlining), `.constprop` (IPA-CP), `.isra` --
 // The rule: mockitnow_instrument adds -fno-ipa-cp-clone -fno-partial-inlining
 // (gcc), so Split, built with it, has no clone and its callers reach the mock.
+namespace {
+// gcc's clones of `fn` in this executable's symbol table.
+std::size_t ClonesOf(const void* fn) {
+  MockItNow::internal::CodeSymbol code;
+  EXPECT_TRUE(MockItNow::internal::LookupCodeSymbol(fn, &code)) << "no symbol at " << fn;
+  return code.clones.size();
+}
+}  // namespace
+
 TEST(HardcasesHazards, CloneRuleInstrumentFlags) {
+  EXPECT_EQ(ClonesOf(reinterpret_cast<const void*>(&hz::Split)), 0u);
+#if defined(__GNUC__) && !defined(__clang__)
+  // Without the clone, gcc's same-TU caller calls Split itself. (clang
+  // inlines Split into SplitCaller instead: the same-TU inlining hazard.)
   MockItNow::Mocker mocker;
   REGISTER(hz::Split).DefaultReturn(-1);
   RECORD {}
   REPLAY { EXPECT_EQ(hz::SplitCaller(3), -2); }
+#endif
 }
 TEST(HardcasesHazards, CloneRuleMockable) {
   MockItNow::Mocker mocker;
@@ -167,9 +182,10 @@ namespace {
 // With cloning put back (hz_clones_on.cpp) gcc makes the clone and the
 // same-TU callers call it: the mock is bypassed, and MockItNow must say so
 // naming the clone. clang 14 makes no such clones: the mock is reached.
-void ExpectCloneBypassReported(int result, int mocked_result, const CollectFailures& failures,
-                               const char* clone) {
+void ExpectCloneBypassReported(const void* fn, int result, int mocked_result,
+                               const CollectFailures& failures, const char* clone) {
 #if defined(__GNUC__) && !defined(__clang__)
+  EXPECT_EQ(ClonesOf(fn), 1u);
   EXPECT_NE(result, mocked_result) << "gcc made no " << clone << " clone: the test lost its case";
   ASSERT_EQ(failures.failures.size(), 1u) << failures.All();
   EXPECT_EQ(failures.failures[0].kind, Kind::kUsage);
@@ -178,8 +194,10 @@ void ExpectCloneBypassReported(int result, int mocked_result, const CollectFailu
   EXPECT_TRUE(mockitnow_test::Contains(m, "bypasses the mock")) << m;
   EXPECT_TRUE(mockitnow_test::Contains(m, "-fno-ipa-cp-clone -fno-partial-inlining")) << m;
 #else
-  (void)clone;
-  EXPECT_EQ(result, mocked_result);
+  // clang makes no clones (it may inline instead: the same-TU hazard), so
+  // nothing is watched and nothing reported.
+  (void)clone, (void)result, (void)mocked_result;
+  EXPECT_EQ(ClonesOf(fn), 0u);
   EXPECT_TRUE(failures.failures.empty()) << failures.All();
 #endif
 }
@@ -199,7 +217,8 @@ void CheckCloneCase(const char* hazard, Fn* fn, const char* fn_name, Calls calls
     REPLAY { r = calls(); }
   }
   Observed(hazard, r == mocked_result, "first caller returned " + std::to_string(r));
-  ExpectCloneBypassReported(r, mocked_result, failures, clone);
+  ExpectCloneBypassReported(reinterpret_cast<const void*>(fn), r, mocked_result, failures,
+                            clone);
 }
 
 TEST(HardcasesHazards, PartialInliningCloneIsReported) {

@@ -13,7 +13,11 @@ using mockitnow_test::UsageMessage;
 TEST(HardcasesIcfLinked, TheLinkerFoldedTheFunctions) {
   // The precondition of this file: if it fails, gold stopped folding and
   // the tests below lost their case.
-  ASSERT_EQ(reinterpret_cast<void*>(&hz::IcfLinkA), reinterpret_cast<void*>(&hz::IcfLinkB));
+  // Through volatile: clang folds `&A == &B` of distinct functions to false
+  // at compile time, whatever the linker does.
+  int (*volatile a)(int) = &hz::IcfLinkA;
+  int (*volatile b)(int) = &hz::IcfLinkB;
+  ASSERT_EQ(reinterpret_cast<void*>(a), reinterpret_cast<void*>(b));
 }
 
 TEST(HardcasesIcfLinked, RegisteringTheSecondFoldedFunctionIsRefused) {
