@@ -31,7 +31,10 @@ target_include_directories(MockItNow PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(MockItNow PUBLIC cxx_std_17)
-target_link_libraries(MockItNow PUBLIC ${CMAKE_DL_LIBS})
+target_link_libraries(MockItNow PUBLIC ${CMAKE_DL_LIBS} ${MOCKITNOW_PLATFORM_LIBS})
+if(MOCKITNOW_LIBDW_INCLUDE)
+  target_include_directories(MockItNow PRIVATE ${MOCKITNOW_LIBDW_INCLUDE})
+endif()
 # Bind PLT entries at load time so registration can follow them.
 target_link_options(MockItNow INTERFACE "LINKER:-z,now")
 set_target_properties(MockItNow PROPERTIES EXPORT_NAME MockItNow)

@@ -150,6 +150,20 @@ namespace internal {
 // ---------------------------------------------------------------------------
 // Names
 
+std::string NoArgsReason(const Registration* reg) {
+  if (reg && !reg->args_unread.empty()) {
+    return "needs the argument values, which the instrument-functions backend reads "
+           "on x86-64 from the debug information, but not for this call: " +
+           reg->args_unread +
+           "; accept any arguments (IgnoreArgs() / no With()), or build with "
+           "MOCKITNOW_BACKEND=fentry";
+  }
+  return "needs the argument values, which the instrument-functions backend cannot "
+         "read on x86-64 (the prologue has already moved them when the hook runs): "
+         "accept any arguments (IgnoreArgs() / no With()), or build with "
+         "MOCKITNOW_BACKEND=fentry";
+}
+
 std::string Demangle(const char* mangled) {
   int status = 0;
   char* out = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
@@ -359,8 +373,10 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->arity = sig.arity;
   reg->no_args_decide = sig.no_args_decide;
   reg->no_args_target = sig.no_args_target;
+  reg->args_target = sig.args_target;
   reg->session = this;
   reg->loc = {file, line};
+  PrepareRegistration(reg.get(), sig);
   Registration* raw = reg.get();
   Insert(raw);
   FilterAdd(raw->site);

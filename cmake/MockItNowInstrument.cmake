@@ -48,6 +48,15 @@ function(mockitnow_instrument target)
     # The hook runs after the prologue; MockItNow unwinds from it to the
     # caller with the unwind tables, so they must be complete (asynchronous).
     set(_flags -finstrument-functions -fasynchronous-unwind-tables)
+    if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+      # x86-64 reads the arguments through the DWARF parameter locations.
+      # clang: libdw finds the function by .debug_aranges, and the producer
+      # string must carry -O (clang -O0 locations are wrong at the hook).
+      list(APPEND _flags -g)
+      if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        list(APPEND _flags -gdwarf-aranges -grecord-command-line)
+      endif()
+    endif()
   else()
     message(FATAL_ERROR "mockitnow_instrument: unknown MOCKITNOW_BACKEND '${MOCKITNOW_BACKEND}'")
   endif()

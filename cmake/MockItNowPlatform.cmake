@@ -31,7 +31,22 @@ elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
   # Self-contained: no thunk, so no vector-width selection (platform-<abi>.cpp).
   set(MOCKITNOW_PLATFORM_SOURCES
     ${_mockitnow_platform}/x86/cyg-x86.cpp
-    ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-${MOCKITNOW_ABI}.S)
+    ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-${MOCKITNOW_ABI}.S
+    ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-dwarf-${MOCKITNOW_ABI}.cpp)
+  if(MOCKITNOW_ABI STREQUAL "x86_64-sysv")
+    # The hook reads x86-64 arguments through the DWARF locations (libdw).
+    find_path(MOCKITNOW_LIBDW_INCLUDE elfutils/libdwfl.h)
+    find_library(MOCKITNOW_LIBDW dw)
+    if(NOT MOCKITNOW_LIBDW_INCLUDE OR NOT MOCKITNOW_LIBDW)
+      message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND=instrument-functions on x86-64 "
+                          "needs libdw (elfutils) to read arguments: install libdw-dev "
+                          "(Debian/Ubuntu: apt-get install libdw-dev)")
+    endif()
+    # Built against the found library, installed naming it (-ldw), so the
+    # exported target works where libdw-dev lives elsewhere.
+    set(MOCKITNOW_PLATFORM_LIBS
+      $<BUILD_INTERFACE:${MOCKITNOW_LIBDW}> $<INSTALL_INTERFACE:dw>)
+  endif()
 else()
   message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND must be fentry or "
                       "instrument-functions, not '${MOCKITNOW_BACKEND}'")

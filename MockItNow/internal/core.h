@@ -64,7 +64,36 @@ struct Registration {
   // x86-64): decide in the hook, then resume the caller in `no_args_target`.
   int (*no_args_decide)(Registration*) = nullptr;
   void* no_args_target = nullptr;
+  // The same backend where debug information says where the arguments are
+  // (x86-64 DWARF): the hook copies them (ThreadState::args_call) and
+  // resumes the caller in `args_target`, which calls the typed handler.
+  void* args_target = nullptr;
+  std::shared_ptr<const void> args_plan;  // the backend's per-function plan
+  // Why this function's arguments were not read (empty: the generic reason).
+  std::string args_unread;
   bool backend_reported = false;       // a backend warning was given once
+};
+
+// How the typed layer wants one parameter (`this` included) handed over by a
+// backend that reads arguments from debug information.
+struct ArgSpec {
+  enum Kind : unsigned char {
+    kValue,     // the bytes of the value: copied
+    kReference, // a C++ reference: the value is the referenced object's address
+    kIndirect,  // a class passed by invisible reference: the object stays put
+  };
+  Kind kind;
+  std::size_t size;   // sizeof the parameter's (decayed) type
+  std::size_t align;
+};
+
+// Arguments read in the hook, waiting for the typed target (ThreadState).
+struct ArgsCall {
+  static constexpr std::size_t kMaxArgs = 16;   // `this` included
+  static constexpr std::size_t kMaxBytes = 256; // copied values, aligned
+  Registration* reg = nullptr;
+  void* ptr[kMaxArgs] = {};  // each parameter's object (into `bytes` for kValue)
+  alignas(16) unsigned char bytes[kMaxBytes] = {};
 };
 
 // What an expectation does when it is chosen.
@@ -150,6 +179,7 @@ struct ThreadState {
     bool record = false;
     std::exception_ptr error;
   } no_args;
+  ArgsCall args_call;
 };
 // Inline so trampolines reach it without a call: constant-initialised and
 // trivially destructible, so no guard and no TLS wrapper function.
@@ -210,7 +240,14 @@ struct SignatureInfo {
   bool ret_trivially_copyable;
   int (*no_args_decide)(Registration*);
   void* no_args_target;
+  // For backends that read arguments from debug information.
+  const ArgSpec* arg_specs;        // one per parameter, `this` first
+  std::size_t arg_count;           // including `this`
+  void* args_target;
 };
+
+// Why the arguments of `reg` could not be read, for messages.
+std::string NoArgsReason(const Registration* reg);
 
 class Session {
  public:

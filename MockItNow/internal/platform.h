@@ -72,6 +72,10 @@ bool IsArmedPad(const unsigned char* pad);
 struct SignatureInfo;
 // Implemented by the backend: non-empty = this signature cannot be mocked.
 std::string RefuseSignature(const SignatureInfo& sig);
+struct Registration;
+// Implemented by the backend: anything it prepares per registered function
+// (instrument-functions on x86-64: where the arguments are, from DWARF).
+void PrepareRegistration(Registration* reg, const SignatureInfo& sig);
 
 // Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
 void PlatformInit();

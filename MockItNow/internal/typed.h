@@ -9,6 +9,7 @@
 #ifndef MOCKITNOW_INTERNAL_TYPED_H_
 #define MOCKITNOW_INTERNAL_TYPED_H_
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -50,13 +51,6 @@ PredicateArg<F> Matches(F fn, std::string description = "<predicate>") {
 }
 
 namespace internal {
-
-// Why a backend without readable arguments cannot match or use them.
-inline constexpr const char kNoArgsReason[] =
-    "needs the argument values, which the instrument-functions backend cannot "
-    "read on x86-64 (the prologue has already moved them when the hook runs): "
-    "accept any arguments (IgnoreArgs() / no With()), or build with "
-    "MOCKITNOW_BACKEND=fentry";
 
 template <class T>
 using Decay = std::remove_cv_t<std::remove_reference_t<T>>;
@@ -174,13 +168,13 @@ class ArgMatcher {
   void SetUnknown() { kind_ = Kind::kUnknown; }
   bool IsAny() const { return kind_ == Kind::kAny; }
   // The backend could not read the actual value: only "any" matches.
-  bool MatchesUnread(std::size_t index, std::string* why) const {
+  bool MatchesUnread(std::size_t index, const Registration* reg, std::string* why) const {
     if (kind_ == Kind::kAny) return true;
     if (why)
       *why = Name(index) +
              (kind_ == Kind::kUnknown ? " was not read when it was recorded: matching it "
                                       : ": matching it ") +
-             kNoArgsReason;
+             NoArgsReason(reg);
     return false;
   }
   // Takes the value from a recorded or direct call; types that can be neither
@@ -208,13 +202,14 @@ class ArgMatcher {
     return index == ~std::size_t{0} ? std::string("the object (this)")
                                     : "argument " + std::to_string(index);
   }
-  bool Matches(const D& actual, std::size_t index, std::string* why) const {
+  bool Matches(const D& actual, std::size_t index, const Registration* reg,
+               std::string* why) const {
     switch (kind_) {
       case Kind::kAny:
         return true;
       case Kind::kUnknown:
         if (why) *why = Name(index) + " was not read when it was recorded: matching it " +
-                        kNoArgsReason;
+                        NoArgsReason(reg);
         return false;
       case Kind::kPred:
         if (pred_(actual)) return true;
@@ -617,7 +612,7 @@ class TypedExpectation : public ExpectationBase {
   }
   R PerformWithoutArgs() {
     if (!outs_.empty()) {
-      Usage("writing out-parameters of " + reg_->name + " " + kNoArgsReason +
+      Usage("writing out-parameters of " + reg_->name + " " + NoArgsReason(reg_) +
             "; nothing was written");
     }
     CountWithoutArgs();
@@ -629,7 +624,7 @@ class TypedExpectation : public ExpectationBase {
           ArgsRef none;
           return invoke_(none);
         } else {
-          Usage("Invoke() on " + reg_->name + " " + kNoArgsReason +
+          Usage("Invoke() on " + reg_->name + " " + NoArgsReason(reg_) +
                 "; the callable was not run");
           return Nothing(reg_);
         }
@@ -786,7 +781,7 @@ class TypedExpectation : public ExpectationBase {
     bool ok = true;
     // Stop at the first mismatch so `why` names it.
     ((ok = ok && std::get<Is>(matchers_).Matches(
-                     std::get<Is>(a), Is >= kSelf ? Is - kSelf : kThisIndex, why)),
+                     std::get<Is>(a), Is >= kSelf ? Is - kSelf : kThisIndex, reg_, why)),
      ...);
     return ok;
   }
@@ -795,7 +790,7 @@ class TypedExpectation : public ExpectationBase {
     (void)why;
     bool ok = true;  // stop at the first argument that must be matched
     ((ok = ok && std::get<Is>(matchers_).MatchesUnread(
-                     Is >= kSelf ? Is - kSelf : kThisIndex, why)),
+                     Is >= kSelf ? Is - kSelf : kThisIndex, reg_, why)),
      ...);
     return ok;
   }
@@ -938,6 +933,58 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
     if (!call.chosen) return E::Nothing(call.reg);
     return static_cast<E*>(call.chosen)->PerformWithoutArgs();
   }
+
+  // The same backends where the hook could read the arguments (debug
+  // information): it left each parameter's object in ts.args_call and
+  // resumed the caller here, so this runs as if the caller had called Call.
+  static R FinishWithArgs() {
+    return FinishWithArgsImpl(std::make_index_sequence<sizeof...(P)>{});
+  }
+  template <std::size_t... Is>
+  static R FinishWithArgsImpl(std::index_sequence<Is...>) {
+    // Copied first: an Invoke() or call-through may mock another call.
+    ArgsCall& from = TS().args_call;
+    Registration* reg = from.reg;
+    from.reg = nullptr;
+    alignas(16) unsigned char bytes[ArgBytes() ? ArgBytes() : 1];
+    void* ptr[sizeof...(P) ? sizeof...(P) : 1];
+    std::memcpy(bytes, from.bytes, std::min(ArgBytes(), sizeof from.bytes));
+    for (std::size_t i = 0; i < sizeof...(P); ++i) {
+      auto* p = static_cast<unsigned char*>(from.ptr[i]);
+      const bool copied = p >= from.bytes && p < from.bytes + sizeof from.bytes;
+      ptr[i] = copied ? bytes + (p - from.bytes) : p;
+    }
+    (void)ptr;
+    return Handle(reg, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
+  }
+
+  // How FinishWithArgs wants each parameter; the backend copies kValue ones
+  // into ArgsCall::bytes in this order, each aligned.
+  template <class T>
+  static constexpr ArgSpec SpecOf() {
+    using D = Decay<T>;
+    if constexpr (std::is_reference_v<T>) {
+      return {ArgSpec::kReference, sizeof(void*), alignof(void*)};
+    } else if constexpr (std::is_class_v<D> || std::is_union_v<D>) {
+      // Itanium C++ ABI: non-trivial for the purposes of calls.
+      constexpr bool indirect =
+          !std::is_trivially_destructible_v<D> ||
+          !(std::is_trivially_copy_constructible_v<D> ||
+            std::is_trivially_move_constructible_v<D>);
+      return {indirect ? ArgSpec::kIndirect : ArgSpec::kValue, sizeof(D), alignof(D)};
+    } else {
+      return {ArgSpec::kValue, sizeof(D), alignof(D)};
+    }
+  }
+  static constexpr ArgSpec kSpecs[sizeof...(P) ? sizeof...(P) : 1] = {SpecOf<P>()...};
+  static constexpr std::size_t ArgBytes() {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < sizeof...(P); ++i) {
+      if (kSpecs[i].kind != ArgSpec::kValue) continue;
+      n = (n + kSpecs[i].align - 1) / kSpecs[i].align * kSpecs[i].align + kSpecs[i].size;
+    }
+    return n;
+  }
 };
 
 // What MockItNow needs to know about a function pointer type.
@@ -1043,6 +1090,9 @@ SignatureInfo MakeSignatureInfo() {
   }
   info.no_args_decide = &Tr::T::Decide;
   info.no_args_target = reinterpret_cast<void*>(&Tr::T::Finish);
+  info.arg_specs = Tr::T::kSpecs;
+  info.arg_count = Tr::kArity + (Tr::kMember ? 1 : 0);
+  info.args_target = reinterpret_cast<void*>(&Tr::T::FinishWithArgs);
   return info;
 }
 

@@ -14,13 +14,18 @@
 //      called it instead of this_fn (stack pointer = CFA - 4, return address
 //      already there). Everything the -mfentry backend does works, including
 //      struct returns (the hidden pointer is an argument on the stack).
-//   3. x86-64: the argument registers are already reused by the prologue, so
-//      the typed Decide() chooses without arguments (an expectation that
-//      needs them fails clearly), and the caller resumes in Finish(), which
-//      has the mocked function's return type: the compiler puts the value in
-//      rax/xmm0/st(0) or throws. A struct returned in memory (sret) cannot be
-//      mocked: the hidden pointer is gone. Calling the original = the hook
-//      simply returns, so the body runs.
+//   3. x86-64: the argument registers are already reused by the prologue.
+//      Where the debug information says where the parameters are at the
+//      hook (platform/x86/cyg-dwarf.h, planned at registration), the hook
+//      copies them and the caller resumes in FinishWithArgs(), which hands
+//      them to the typed handler exactly as the trampoline would (call-
+//      through calls the body again, with a bypass). Otherwise the typed
+//      Decide() chooses without arguments (an expectation that needs them
+//      fails clearly, naming why they were not read), and the caller resumes
+//      in Finish(); calling the original = the hook returns, the body runs.
+//      Both targets have the mocked function's return type: the compiler
+//      puts the value in rax/xmm0/st(0) or throws. A struct returned in
+//      memory (sret) cannot be mocked: the hidden pointer is gone.
 // Registration keys by the function's entry (`this_fn`), after checking that
 // the code really calls this hook close to its entry.
 #include <sys/types.h>
@@ -35,6 +40,7 @@
 
 #include "MockItNow/MockItNow.h"
 #include "MockItNow/internal/platform.h"
+#include "platform/x86/cyg-dwarf.h"
 
 extern "C" {
 // From platform/<abi>/cyg-<abi>.S: the ABI's facts and the resume routine.
@@ -129,6 +135,7 @@ struct Walk {
   int state = 0;      // 0: looking for this_fn, 1: next is the caller, 2: done
   int depth = 0;
   std::uintptr_t regs[16];
+  CygFrame frame;  // this_fn at the hook call (for reading its arguments)
 };
 
 _Unwind_Reason_Code Step(struct _Unwind_Context* ctx, void* arg) {
@@ -136,6 +143,10 @@ _Unwind_Reason_Code Step(struct _Unwind_Context* ctx, void* arg) {
   if (w->state == 0) {
     if (_Unwind_GetIP(ctx) == w->ra) {
       w->state = 1;
+      w->frame.pc = w->ra;
+      w->frame.sp = _Unwind_GetCFA(ctx);  // see below: this_fn's stack pointer
+      for (unsigned i = 0; i < mockitnow_cyg_nregs; ++i)
+        w->frame.regs[i] = _Unwind_GetGR(ctx, mockitnow_cyg_dwarf_regs[i]);
     } else if (++w->depth > 8) {
       return _URC_END_OF_STACK;
     }
@@ -146,6 +157,7 @@ _Unwind_Reason_Code Step(struct _Unwind_Context* ctx, void* arg) {
   for (unsigned i = 0; i < mockitnow_cyg_nregs; ++i)
     w->regs[i] = _Unwind_GetGR(ctx, mockitnow_cyg_dwarf_regs[i]);
   w->regs[mockitnow_cyg_nregs] = _Unwind_GetCFA(ctx);
+  w->frame.cfa = w->regs[mockitnow_cyg_nregs];
   w->state = 2;
   return _URC_END_OF_STACK;
 }
@@ -196,32 +208,29 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
     return;
   }
   if (!mockitnow_cyg_stack_args) {
+    if (reg->args_plan) {
+      bool read;
+      {
+        GuardScope guard;  // the message may run instrumented inline code
+        std::string why;
+        read = CygArgsRead(reg->args_plan.get(), w.frame, &ts.args_call, &why);
+        if (!read) reg->args_unread = why;
+      }
+      if (read) {
+        ts.args_call.reg = reg;
+        ts.current = nullptr;
+        mockitnow_cyg_resume(w.regs, reg->args_target);
+      }
+    }
     if (reg->no_args_decide(reg) == 0) return;  // call the original: run the body
     target = reg->no_args_target;
   }
   mockitnow_cyg_resume(w.regs, target);
 }
 
-}  // namespace
-
-EntryInfo DecodeEntry(const void* fn) {
-  EntryInfo info;
-  if (!fn) {
-    info.error = "the function address is null";
-    return info;
-  }
-  SafeReader mem;
-  const Byte* entry = FollowPlt(static_cast<const Byte*>(fn), mem);
-  info.entry = entry;
-  const Byte* start =
-      static_cast<const Byte*>(_Unwind_FindEnclosingFunction(const_cast<Byte*>(entry) + 1));
-  if (start != entry) {
-    info.error = "no function with unwind information starts at " + Hex(entry) +
-                 " (the instrument-functions backend identifies functions by their "
-                 "unwind tables; compile the code under test with "
-                 "mockitnow_instrument(<target>))";
-    return info;
-  }
+// The return address of the call to __cyg_profile_func_enter close to the
+// entry of the function at `entry`, or null.
+const Byte* FindHookCall(const Byte* entry, SafeReader& mem) {
   const Byte* hook = FollowPlt(reinterpret_cast<const Byte*>(&__cyg_profile_func_enter), mem);
   Byte code[kScanBytes + 8];
   std::size_t have = 0;
@@ -246,6 +255,32 @@ EntryInfo DecodeEntry(const void* fn) {
     if (!IsHook(target, hook, mem)) continue;
     // A real call instruction of this very function, not bytes of another.
     if (_Unwind_FindEnclosingFunction(const_cast<Byte*>(site)) != entry) break;
+    return site;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+EntryInfo DecodeEntry(const void* fn) {
+  EntryInfo info;
+  if (!fn) {
+    info.error = "the function address is null";
+    return info;
+  }
+  SafeReader mem;
+  const Byte* entry = FollowPlt(static_cast<const Byte*>(fn), mem);
+  info.entry = entry;
+  const Byte* start =
+      static_cast<const Byte*>(_Unwind_FindEnclosingFunction(const_cast<Byte*>(entry) + 1));
+  if (start != entry) {
+    info.error = "no function with unwind information starts at " + Hex(entry) +
+                 " (the instrument-functions backend identifies functions by their "
+                 "unwind tables; compile the code under test with "
+                 "mockitnow_instrument(<target>))";
+    return info;
+  }
+  if (FindHookCall(entry, mem)) {
     info.site = entry;  // the hook sees this_fn: the entry is the key
     return info;
   }
@@ -255,6 +290,17 @@ EntryInfo DecodeEntry(const void* fn) {
                "instrument-functions) and define the function outside the test's "
                "translation unit";
   return info;
+}
+
+void PrepareRegistration(Registration* reg, const SignatureInfo& sig) {
+  // Zero parameters: the no-argument path already does everything.
+  if (mockitnow_cyg_stack_args || sig.arg_count == 0) return;
+  SafeReader mem;
+  const Byte* ra = FindHookCall(reg->entry, mem);
+  std::string why;
+  reg->args_plan = CygArgsPlan(reg->entry, ra, sig.arg_specs, sig.arg_count,
+                               sig.is_member, &why);
+  if (!reg->args_plan) reg->args_unread = why;
 }
 
 // No thunk to configure: nothing saves vector registers in this backend.

@@ -184,6 +184,8 @@ EntryInfo DecodeEntry(const void* fn) {
 // -pg -mfentry sees every argument and the hidden result pointer: any
 // signature FnTraits accepts can be mocked.
 std::string RefuseSignature(const SignatureInfo&) { return {}; }
+// The thunk hands the arguments over as they are: nothing to prepare.
+void PrepareRegistration(Registration*, const SignatureInfo&) {}
 
 }  // namespace internal
 }  // namespace MockItNow

@@ -4,8 +4,9 @@
 // fentry backend too (MOCKITNOW_TEST_CYG=0), so every row of the table is the
 // same test on both backends.
 //
-// Where backends or ABIs differ (instrument-functions on x86-64 cannot read
-// the arguments; on i386 it can, and fentry always can), the same test checks
+// Where backends or ABIs differ (instrument-functions on x86-64 reads the
+// arguments through DWARF, which clang -O0 gets wrong, so it refuses there;
+// on i386 they are on the stack, and fentry always can), the same test checks
 // the behaviour of the build it is in: the capability, or the expected error.
 #include <stdexcept>
 #include <string>
@@ -19,8 +20,16 @@ using Kind = MockItNow::Failure::Kind;
 
 namespace {
 constexpr bool kCyg = MOCKITNOW_TEST_CYG;  // the instrument-functions backend
-// fentry: always; instrument-functions: i386 only (on the stack at the CFA).
-constexpr bool kArgsReadable = !kCyg || sizeof(void*) == 4;
+// fentry: always; instrument-functions: i386 (on the stack at the CFA), and
+// x86-64 through the DWARF locations except with clang -O0 (refused).
+#if defined(__clang__) && !defined(__OPTIMIZE__)
+constexpr bool kDwarfArgs = false;
+#else
+constexpr bool kDwarfArgs = true;
+#endif
+constexpr bool kArgsReadable = !kCyg || sizeof(void*) == 4 || kDwarfArgs;
+// The hidden sret pointer has no DWARF location: x86-64 cannot return in memory.
+constexpr bool kSretMockable = !kCyg || sizeof(void*) == 4;
 constexpr const char kNeedsArgs[] = "needs the argument values";
 
 bool Contains(const std::string& s, const std::string& part) {
@@ -91,7 +100,7 @@ TEST(CygReturn, VoidIsSkipped) {
 // typed trampoline uses it; on x86-64 it is gone, so registration refuses.
 TEST(CygReturn, StructInMemory) {
   MockItNow::Mocker mocker;
-  if (kArgsReadable) {
+  if (kSretMockable) {
     MOCKITNOW_EXPECT_CALL(Cyg::Greet).Return(std::string("mocked"));
     EXPECT_EQ(CygCallers::Welcome("ann"), "mocked!");
   } else {
