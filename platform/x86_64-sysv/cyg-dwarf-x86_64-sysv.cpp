@@ -145,6 +145,28 @@ std::vector<Dwarf_Die> FormalParameters(Dwarf_Die* fn) {
   return out;
 }
 
+// The subprogram DIE whose entry is `pc`. Searched by hand: libdw 0.188's
+// dwarf_getscopes finds nothing in clang 14's DWARF 5 units. Definitions sit
+// at the unit's top level or inside namespaces (clang), never in functions.
+bool FindFunction(Dwarf_Die* parent, Dwarf_Addr pc, Dwarf_Die* out) {
+  Dwarf_Die c;
+  if (dwarf_child(parent, &c) != 0) return false;
+  do {
+    int tag = dwarf_tag(&c);
+    Dwarf_Addr entry = 0;
+    if (tag == DW_TAG_subprogram) {
+      if (dwarf_entrypc(&c, &entry) == 0 && entry == pc) {
+        *out = c;
+        return true;
+      }
+    } else if (tag == DW_TAG_namespace || tag == DW_TAG_class_type ||
+               tag == DW_TAG_structure_type || tag == DW_TAG_union_type) {
+      if (FindFunction(&c, pc, out)) return true;
+    }
+  } while (dwarf_siblingof(&c, &c) == 0);
+  return false;
+}
+
 bool Ref(Dwarf_Die* die, unsigned name, Dwarf_Die* out) {
   Dwarf_Attribute a;
   return dwarf_attr(die, name, &a) && dwarf_formref_die(&a, out);
@@ -424,8 +446,8 @@ std::shared_ptr<const void> CygArgsPlan(const unsigned char* entry,
   Dwarf_Addr bias = 0;
   Dwarf_Die* cu = mod ? dwfl_module_addrdie(mod, addr, &bias) : nullptr;
   if (!cu) {
-    *why = "its code has no debug information (DWARF) that MockItNow can find; compile "
-           "the code under test with -g (mockitnow_instrument() adds it)";
+    *why = "no debug information (DWARF) covers its code; compile the code under test "
+           "with -g (mockitnow_instrument() adds it)";
     return nullptr;
   }
   Dwarf_Attribute pa;
@@ -436,20 +458,10 @@ std::shared_ptr<const void> CygArgsPlan(const unsigned char* entry,
     return nullptr;
   }
   const Dwarf_Addr pc = addr - bias;
-  Dwarf_Die* scopes = nullptr;
-  int nscopes = dwarf_getscopes(cu, pc, &scopes);
   Dwarf_Die fn;
-  bool found = false;
-  for (int i = 0; i < nscopes && !found; ++i) {
-    if (dwarf_tag(&scopes[i]) == DW_TAG_subprogram) {
-      fn = scopes[i];
-      found = true;
-    }
-  }
-  std::free(scopes);
-  Dwarf_Addr low = 0;
-  if (!found || dwarf_entrypc(&fn, &low) != 0 || low != pc) {
-    *why = "its debug information has no function that starts at its entry";
+  if (!FindFunction(cu, pc, &fn)) {
+    *why = "no debug information (DWARF) describes a function starting at its entry; "
+           "compile the code under test with -g (mockitnow_instrument() adds it)";
     return nullptr;
   }
   auto plan = std::make_shared<Plan>();

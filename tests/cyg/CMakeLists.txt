@@ -6,7 +6,9 @@
 # each row of the capability table is one test name on both backends.
 add_compile_options(-Wall -Wextra)
 
-add_library(mockitnow_cyg_cut STATIC cut/cyg_cut.cpp cut/cyg_callers.cpp)
+add_library(mockitnow_cyg_cut STATIC cut/cyg_cut.cpp cut/cyg_callers.cpp cut/cyg_nodebug.cpp)
+# No debug information for this one, whatever mockitnow_instrument() adds.
+set_source_files_properties(cut/cyg_nodebug.cpp PROPERTIES COMPILE_OPTIONS -g0)
 target_include_directories(mockitnow_cyg_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 mockitnow_instrument(mockitnow_cyg_cut)
 

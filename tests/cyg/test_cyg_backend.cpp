@@ -28,6 +28,11 @@ constexpr bool kDwarfArgs = false;
 constexpr bool kDwarfArgs = true;
 #endif
 constexpr bool kArgsReadable = !kCyg || sizeof(void*) == 4 || kDwarfArgs;
+#if defined(__clang__)
+constexpr bool kGccDropsSplitStructs = false;
+#else
+constexpr bool kGccDropsSplitStructs = kCyg && sizeof(void*) == 8;
+#endif
 // The hidden sret pointer has no DWARF location: x86-64 cannot return in memory.
 constexpr bool kSretMockable = !kCyg || sizeof(void*) == 4;
 constexpr const char kNeedsArgs[] = "needs the argument values";
@@ -455,6 +460,241 @@ TEST(CygArgs, InvokeWithoutArguments) {
   int n = 0;
   MOCKITNOW_EXPECT_CALL(Cyg::Answer).Invoke([&] { return ++n; }).Times(2);
   EXPECT_EQ(CygCallers::AnswerTwice(), 3);
+}
+
+// ---- argument kinds (x86-64: each one a different DWARF location) ---------------
+
+// Where arguments are readable the callback checks the values; where they are
+// not (clang -O0 on x86-64), the failures must say that they are needed.
+template <class F>
+void WithArgs(const CollectFailures& failures, F check) {
+  if (kArgsReadable) {
+    check();
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  } else {
+    EXPECT_TRUE(Contains(failures.All(), kNeedsArgs)) << failures.All();
+  }
+}
+
+TEST(CygArgKinds, ScalarsAndPointers) {
+  CollectFailures failures;
+  long slot = 4;
+  double got = 0, wrong = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Cyg::Mix);
+    RECORD { EXPECT_RETURN(Cyg::Mix(3, 0.5, "abc", &slot), -1.0); }
+    REPLAY { got = CygCallers::Mix(3, 0.5, "abc", &slot); }
+  }
+  WithArgs(failures, [&] { EXPECT_EQ(got, -1.0); });
+  CollectFailures mismatch;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Mix).With(3, 0.25, "abc", &slot).Return(-1.0);
+    wrong = CygCallers::Mix(3, 0.5, "abc", &slot);
+  }
+  EXPECT_EQ(wrong, 0.0);
+  EXPECT_TRUE(mismatch.Has(Kind::kWrongArguments)) << mismatch.All();
+  if (kArgsReadable) {
+    EXPECT_TRUE(Contains(mismatch.All(), "argument 1 is 0.5, expected 0.25")) << mismatch.All();
+  }
+}
+
+TEST(CygArgKinds, ConstStringReference) {
+  CollectFailures failures;
+  std::size_t got = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Length).With(std::string("apples")).Return(100u);
+    got = CygCallers::Length("apples");
+  }
+  WithArgs(failures, [&] { EXPECT_EQ(got, 100u); });
+  CollectFailures mismatch;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Length).With(std::string("apples")).Return(100u);
+    CygCallers::Length("pears");
+  }
+  EXPECT_TRUE(mismatch.Has(Kind::kWrongArguments)) << mismatch.All();
+  if (kArgsReadable) {
+    EXPECT_TRUE(Contains(mismatch.All(), "argument 0 is \"pears\", expected \"apples\""))
+        << mismatch.All();
+  }
+}
+
+// std::string by value is not trivially copyable: passed by invisible reference.
+TEST(CygArgKinds, NonTriviallyCopyableByValue) {
+  CollectFailures failures;
+  std::size_t got = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Cyg::CountChar);
+    RECORD { EXPECT_RETURN(Cyg::CountChar("banana", 'a'), 7u); }
+    REPLAY { got = CygCallers::CountChar("banana", 'a'); }
+  }
+  WithArgs(failures, [&] { EXPECT_EQ(got, 7u); });
+  MockItNow::Mocker mocker;
+  auto spy = MOCKITNOW_SPY(Cyg::CountChar);
+  EXPECT_EQ(CygCallers::CountChar("cherry", 'r'), 2u);  // the original ran
+  ASSERT_EQ(spy.CallCount(), 1u);
+  if (kArgsReadable) {
+    EXPECT_EQ(spy.Arg<0>(0), "cherry");
+    EXPECT_EQ(spy.Arg<1>(0), 'r');
+  }
+}
+
+TEST(CygArgKinds, StructInOneRegister) {
+  CollectFailures failures;
+  int got = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::PairProduct).Invoke([](Cyg::Pair p) { return p.a - p.b; });
+    got = CygCallers::PairProduct(10, 3);
+  }
+  WithArgs(failures, [&] { EXPECT_EQ(got, 7); });
+}
+
+// gcc 12 -O2 splits the struct into a stack slot and rbx and describes
+// neither after the hook call: refused, naming the parameter. clang reads it.
+TEST(CygArgKinds, StructInTwoRegisters) {
+  CollectFailures failures;
+  double got = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::MixedSum).With(Cyg::Mixed{1.5, 7}).Return(-2.0);
+    got = CygCallers::MixedSum(1.5, 7);
+  }
+  if (kGccDropsSplitStructs) {
+    EXPECT_EQ(got, 0.0);
+    EXPECT_TRUE(Contains(failures.All(), "argument 0 (`m`) has no location at the hook"))
+        << failures.All();
+  } else {
+    WithArgs(failures, [&] { EXPECT_EQ(got, -2.0); });
+  }
+}
+
+TEST(CygArgKinds, StructOnTheStack) {
+  CollectFailures failures;
+  long got = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::BigSum).Invoke([](Cyg::Big b) { return b.a * b.b * b.c; });
+    got = CygCallers::BigSum(2, 3, 4);
+  }
+  WithArgs(failures, [&] { EXPECT_EQ(got, 24); });
+}
+
+// More arguments than argument registers: the rest are on the caller's stack.
+TEST(CygArgKinds, StackArguments) {
+  CollectFailures failures;
+  long got = 0;
+  double doubles = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Sum8)
+        .With(11, 12, 13, 14, 15, 16, 17, 18)
+        .Invoke([](long a, long, long, long, long, long, long g, long h) {
+          return a * 10000 + g * 100 + h;
+        });
+    MOCKITNOW_EXPECT_CALL(Cyg::Doubles9)
+        .Invoke([](double a, double, double, double, double, double, double, double h,
+                   double y) { return a + h * 10 + y * 1000; });
+    got = CygCallers::Sum8(10);
+    doubles = CygCallers::Doubles9(0);
+  }
+  WithArgs(failures, [&] {
+    EXPECT_EQ(got, 110000 + 1700 + 18);
+    EXPECT_EQ(doubles, 1 + 80 + 500);
+  });
+}
+
+TEST(CygArgKinds, MemberWithReferenceArgument) {
+  CollectFailures failures;
+  Cyg::Counter a, b;
+  long got_a = 0, got_b = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Counter::Named).OnObject(&b).With(std::string("x"), 5L)
+        .Return(-5L);
+    MOCKITNOW_EXPECT_CALL(Cyg::Counter::Named).OnObject(&a).With(std::string("y"), 6L)
+        .Return(-6L);
+    got_a = CygCallers::Named(a, "y", 6);
+    got_b = CygCallers::Named(b, "x", 5);
+  }
+  WithArgs(failures, [&] {
+    EXPECT_EQ(got_a, -6);
+    EXPECT_EQ(got_b, -5);
+  });
+}
+
+TEST(CygArgKinds, RecordedOutSlots) {
+  CollectFailures failures;
+  int area = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Cyg::ReadSize);
+    RECORD { EXPECT_RETURN(Cyg::ReadSize(MockItNow::Out(30), MockItNow::Out(20)), true); }
+    REPLAY { area = CygCallers::Area(); }
+  }
+  WithArgs(failures, [&] { EXPECT_EQ(area, 600); });
+}
+
+// ---- where the debug information cannot help ------------------------------------
+
+// Compiled with -g0: returning works without debug information; matching
+// says what is missing (x86-64 instrument-functions only).
+TEST(CygDwarf, NoDebugInformation) {
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(CygNoDebug).Return(-1);
+    EXPECT_EQ(CygCallers::NoDebug(1, 2), -1);
+  }
+  CollectFailures failures;
+  int got = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(CygNoDebug).With(1, 2).Return(-1);
+    got = CygCallers::NoDebug(1, 2);
+  }
+  if (!kCyg || sizeof(void*) == 4) {
+    EXPECT_EQ(got, -1);
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  } else {
+    EXPECT_EQ(got, 0);
+    EXPECT_TRUE(failures.Has(Kind::kWrongArguments)) << failures.All();
+    EXPECT_TRUE(Contains(failures.All(), kNeedsArgs)) << failures.All();
+    if (kDwarfArgs) {
+      EXPECT_TRUE(Contains(failures.All(), "compile the code under test with -g"))
+          << failures.All();
+    }
+  }
+}
+
+// `unused` has no location at the hook: nothing of the call is matched then,
+// and the error names the parameter (x86-64 instrument-functions only).
+TEST(CygDwarf, OptimisedOutParameter) {
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Ignores).Return(-1);
+    EXPECT_EQ(CygCallers::Ignores(1, 2), -1);
+  }
+  CollectFailures failures;
+  int got = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Cyg::Ignores).With(1, 2).Return(-1);
+    got = CygCallers::Ignores(1, 2);
+  }
+  if (!kCyg || sizeof(void*) == 4) {
+    EXPECT_EQ(got, -1);
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  } else {
+    EXPECT_EQ(got, 0);
+    EXPECT_TRUE(Contains(failures.All(), kNeedsArgs)) << failures.All();
+    if (kDwarfArgs) {
+      EXPECT_TRUE(Contains(failures.All(), "argument 1 (`unused`)")) << failures.All();
+    }
+  }
 }
 
 // ---- which functions ----------------------------------------------------------------

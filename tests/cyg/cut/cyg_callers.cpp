@@ -60,4 +60,23 @@ int AddWithCleanup(int a, int b, int* destroyed) {
   Cleanup c{destroyed};
   return Cyg::Add(a, b);
 }
+double Mix(int i, double d, const char* text, long* slot) {
+  return Cyg::Mix(i, d, text, slot);
+}
+std::size_t Length(const std::string& s) { return Cyg::Length(s); }
+std::size_t CountChar(const std::string& s, char c) { return Cyg::CountChar(s, c); }
+double MixedSum(double x, long n) { return Cyg::MixedSum({x, n}); }
+int PairProduct(int a, int b) { return Cyg::PairProduct({a, b}); }
+long BigSum(long a, long b, long c) { return Cyg::BigSum({a, b, c}); }
+long Sum8(long base) {
+  return Cyg::Sum8(base + 1, base + 2, base + 3, base + 4, base + 5, base + 6, base + 7,
+                   base + 8);
+}
+double Doubles9(double base) {
+  return Cyg::Doubles9(base + 1, base + 2, base + 3, base + 4, base + 5, base + 6,
+                       base + 7, base + 8, 0.5);
+}
+int Ignores(int used, int unused) { return Cyg::Ignores(used, unused); }
+long Named(Cyg::Counter& c, const std::string& name, long id) { return c.Named(name, id); }
+int NoDebug(int a, int b) { return CygNoDebug(a, b); }
 }  // namespace CygCallers

@@ -2,6 +2,7 @@
 #include "cut/cyg_cut.h"
 
 #include <cstdio>
+#include <cstring>
 
 namespace Cyg {
 int Add(int a, int b) { return a + b; }
@@ -34,7 +35,31 @@ bool ReadSize(int* width, int* height) {
   return true;
 }
 
+double Mix(int i, double d, const char* text, long* slot) {
+  return i + d + static_cast<double>(std::strlen(text)) + static_cast<double>(*slot);
+}
+std::size_t Length(const std::string& s) { return s.size(); }
+std::size_t CountChar(std::string s, char c) {
+  std::size_t n = 0;
+  for (char x : s) n += x == c;
+  return n;
+}
+double MixedSum(Mixed m) { return m.x + static_cast<double>(m.n); }
+int PairProduct(Pair p) { return p.a * p.b; }
+long BigSum(Big b) { return b.a + b.b + b.c; }
+long Sum8(long a, long b, long c, long d, long e, long f, long g, long h) {
+  return a + b + c + d + e + f + g + h;
+}
+double Doubles9(double a, double b, double c, double d, double e, double f, double g,
+                double h, double y) {
+  return a + b + c + d + e + f + g + h + 100 * y;
+}
+int Ignores(int used, [[maybe_unused]] int unused) { return used * 3; }
+
 int Counter::Get(int i) const { return value_ + i; }
+long Counter::Named(const std::string& name, long id) {
+  return static_cast<long>(name.size()) + id + value_;
+}
 int Counter::Bump() { return ++value_; }
 }  // namespace Cyg
 

@@ -23,9 +23,32 @@ int Recurse(int n);  // n + Recurse(n - 1), 0 at 0
 int Doubled(int x);  // also always inlined into CygCallers::DoubledInline
 bool ReadSize(int* width, int* height);  // out-parameters: 1 x 1
 
+// What the x86-64 DWARF path must find (docs/backends.md, "arguments").
+struct Mixed {  // 16 bytes, xmm + general register: two DWARF pieces
+  double x;
+  long n;
+  bool operator==(const Mixed& o) const { return x == o.x && n == o.n; }
+};
+struct Big {  // 24 bytes: passed on the stack
+  long a, b, c;
+  bool operator==(const Big& o) const { return a == o.a && b == o.b && c == o.c; }
+};
+double Mix(int i, double d, const char* text, long* slot);  // i + d + strlen + *slot
+std::size_t Length(const std::string& s);
+std::size_t CountChar(std::string s, char c);  // by invisible reference
+double MixedSum(Mixed m);
+int PairProduct(Pair p);  // 8 bytes in one register
+long BigSum(Big b);
+// g and h, and y after 8 doubles in xmm0-7, are passed on the stack.
+long Sum8(long a, long b, long c, long d, long e, long f, long g, long h);
+double Doubles9(double a, double b, double c, double d, double e, double f,
+                double g, double h, double y);  // a + ... + h + 100 * y
+int Ignores(int used, int unused);  // used * 3: `unused` is optimised out
+
 class Counter {
  public:
   int Get(int i) const;
+  long Named(const std::string& name, long id);  // name.size() + id + value_
   int Bump();
 
  private:
@@ -57,7 +80,21 @@ int Area();                // ReadSize -> w * h, or -1
 long ManyLive(long x);
 // Calls Add with an object whose destructor increments *destroyed.
 int AddWithCleanup(int a, int b, int* destroyed);
+double Mix(int i, double d, const char* text, long* slot);
+std::size_t Length(const std::string& s);
+std::size_t CountChar(const std::string& s, char c);
+double MixedSum(double x, long n);
+int PairProduct(int a, int b);
+long BigSum(long a, long b, long c);
+long Sum8(long base);  // Sum8(base + 1, ..., base + 8)
+double Doubles9(double base);  // Doubles9(base + 1, ..., base + 8, 0.5)
+int Ignores(int used, int unused);
+long Named(Cyg::Counter& c, const std::string& name, long id);
+int NoDebug(int a, int b);
 }  // namespace CygCallers
+
+// Defined in cut/cyg_nodebug.cpp: instrumented, but compiled with -g0.
+int CygNoDebug(int a, int b);
 
 // Defined in cut/cyg_plain.cpp, which is NOT instrumented.
 int CygNotInstrumented(int x);
