@@ -516,6 +516,14 @@ std::shared_ptr<const void> CygArgsPlan(const unsigned char* entry,
       else
         LocationAt(&loc, ra, &p.pieces, &problem);
     }
+    if (problem.empty() && p.pieces.back().size != 0) {
+      std::size_t described = 0;
+      for (const Piece& piece : p.pieces) described += piece.size;
+      if (described < p.spec.size)
+        problem = "is partly optimised out at the hook (DWARF describes " +
+                  std::to_string(described) + " of its " + std::to_string(p.spec.size) +
+                  " bytes)";
+    }
     if (problem.empty() && p.spec.kind == ArgSpec::kIndirect &&
         (p.pieces.size() != 1 || p.pieces[0].size != 0)) {
       problem = "is passed by invisible reference but described in pieces";
@@ -582,6 +590,11 @@ bool CygArgsRead(const void* opaque, const CygFrame& frame, ArgsCall* out,
           break;
         }
         at += size;
+      }
+      if (ok && at < p.spec.size) {  // the pieces DWARF gives end early
+        ok = false;
+        problem = "is partly optimised out at the hook (DWARF describes " +
+                  std::to_string(at) + " of its " + std::to_string(p.spec.size) + " bytes)";
       }
       if (ok && p.spec.kind == ArgSpec::kReference) {
         void* target;

@@ -28,10 +28,17 @@ constexpr bool kDwarfArgs = false;
 constexpr bool kDwarfArgs = true;
 #endif
 constexpr bool kArgsReadable = !kCyg || sizeof(void*) == 4 || kDwarfArgs;
+// What the compilers' -O2 DWARF leaves out after the hook call (x86-64).
 #if defined(__clang__)
 constexpr bool kGccDropsSplitStructs = false;
+constexpr bool kClangHalvesPairs = kCyg && sizeof(void*) == 8 && kDwarfArgs;
 #else
+#if defined(__OPTIMIZE__)
 constexpr bool kGccDropsSplitStructs = kCyg && sizeof(void*) == 8;
+#else
+constexpr bool kGccDropsSplitStructs = false;
+#endif
+constexpr bool kClangHalvesPairs = false;
 #endif
 // The hidden sret pointer has no DWARF location: x86-64 cannot return in memory.
 constexpr bool kSretMockable = !kCyg || sizeof(void*) == 4;
@@ -543,6 +550,8 @@ TEST(CygArgKinds, NonTriviallyCopyableByValue) {
   }
 }
 
+// clang 14 -O2 describes only the first 4 of the 8 bytes after the hook call
+// (the whole struct is in r12): refused, naming the parameter. gcc reads it.
 TEST(CygArgKinds, StructInOneRegister) {
   CollectFailures failures;
   int got = 0;
@@ -551,7 +560,13 @@ TEST(CygArgKinds, StructInOneRegister) {
     MOCKITNOW_EXPECT_CALL(Cyg::PairProduct).Invoke([](Cyg::Pair p) { return p.a - p.b; });
     got = CygCallers::PairProduct(10, 3);
   }
-  WithArgs(failures, [&] { EXPECT_EQ(got, 7); });
+  if (kClangHalvesPairs) {
+    EXPECT_EQ(got, 0);  // the callable did not run: never a wrong value
+    EXPECT_TRUE(Contains(failures.All(), "argument 0 (`p`) is partly optimised out"))
+        << failures.All();
+  } else {
+    WithArgs(failures, [&] { EXPECT_EQ(got, 7); });
+  }
 }
 
 // gcc 12 -O2 splits the struct into a stack slot and rbx and describes
