@@ -445,6 +445,11 @@ std::shared_ptr<const void> CygArgsPlan(const unsigned char* entry,
   }
   Dwarf_Addr bias = 0;
   Dwarf_Die* cu = mod ? dwfl_module_addrdie(mod, addr, &bias) : nullptr;
+  // Without .debug_aranges (clang's default) libdw finds no unit by address:
+  // ask each unit whether it covers the entry.
+  for (Dwarf_Die* u = nullptr; !cu && mod && (u = dwfl_module_nextcu(mod, u, &bias));) {
+    if (dwarf_haspc(u, addr - bias) > 0) cu = u;
+  }
   if (!cu) {
     *why = "no debug information (DWARF) covers its code; compile the code under test "
            "with -g (mockitnow_instrument() adds it)";

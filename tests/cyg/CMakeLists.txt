@@ -6,9 +6,12 @@
 # each row of the capability table is one test name on both backends.
 add_compile_options(-Wall -Wextra)
 
-add_library(mockitnow_cyg_cut STATIC cut/cyg_cut.cpp cut/cyg_callers.cpp cut/cyg_nodebug.cpp)
+add_library(mockitnow_cyg_cut STATIC cut/cyg_cut.cpp cut/cyg_callers.cpp cut/cyg_nodebug.cpp
+  cut/cyg_o0.cpp)
 # No debug information for this one, whatever mockitnow_instrument() adds.
 set_source_files_properties(cut/cyg_nodebug.cpp PROPERTIES COMPILE_OPTIONS -g0)
+# Unoptimised whatever the build type: clang -O0's DWARF is wrong at the hook.
+set_source_files_properties(cut/cyg_o0.cpp PROPERTIES COMPILE_OPTIONS -O0)
 target_include_directories(mockitnow_cyg_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 mockitnow_instrument(mockitnow_cyg_cut)
 

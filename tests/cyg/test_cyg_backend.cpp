@@ -712,6 +712,32 @@ TEST(CygDwarf, OptimisedOutParameter) {
   }
 }
 
+// Compiled with -O0: gcc's locations are right at the hook and read; clang's
+// are not (written after the hook), so clang -O0 code is refused, detected
+// from the command line clang records (-grecord-command-line).
+TEST(CygDwarf, UnoptimisedCode) {
+  CollectFailures failures;
+  int got = 0;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(CygUnoptimised).With(4, 5).Return(-1);
+    got = CygCallers::Unoptimised(4, 5);
+  }
+#if defined(__clang__)
+  constexpr bool kRefused = kCyg && sizeof(void*) == 8;
+#else
+  constexpr bool kRefused = false;
+#endif
+  if (kRefused) {
+    EXPECT_EQ(got, 0);
+    EXPECT_TRUE(Contains(failures.All(), "compiled by clang without optimisation (-O0)"))
+        << failures.All();
+  } else {
+    EXPECT_EQ(got, -1);
+    EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  }
+}
+
 // ---- which functions ----------------------------------------------------------------
 
 TEST(CygIdentify, NotInstrumentedIsRefused) {

@@ -79,4 +79,5 @@ double Doubles9(double base) {
 int Ignores(int used, int unused) { return Cyg::Ignores(used, unused); }
 long Named(Cyg::Counter& c, const std::string& name, long id) { return c.Named(name, id); }
 int NoDebug(int a, int b) { return CygNoDebug(a, b); }
+int Unoptimised(int a, int b) { return CygUnoptimised(a, b); }
 }  // namespace CygCallers

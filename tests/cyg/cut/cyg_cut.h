@@ -91,10 +91,13 @@ double Doubles9(double base);  // Doubles9(base + 1, ..., base + 8, 0.5)
 int Ignores(int used, int unused);
 long Named(Cyg::Counter& c, const std::string& name, long id);
 int NoDebug(int a, int b);
+int Unoptimised(int a, int b);
 }  // namespace CygCallers
 
 // Defined in cut/cyg_nodebug.cpp: instrumented, but compiled with -g0.
 int CygNoDebug(int a, int b);
+// Defined in cut/cyg_o0.cpp: instrumented, compiled with -O0.
+int CygUnoptimised(int a, int b);
 
 // Defined in cut/cyg_plain.cpp, which is NOT instrumented.
 int CygNotInstrumented(int x);
