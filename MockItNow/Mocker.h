@@ -204,8 +204,8 @@ class Spy {
     static_assert(!std::is_same_v<std::decay_t<decltype(stored)>, std::monostate>,
                   "MockItNow: this argument type cannot be copied, so spies do not keep it");
     if (!stored) throw UsageError(
-          "MockItNow: spy argument was not captured: reading it " +
-          internal::NoArgsReason(e_->reg()).substr(sizeof "needs the argument values," - 1));
+          "MockItNow: spy argument was not captured: capturing it " +
+          internal::NoArgsReason(e_->reg()));
     return *stored;
   }
   // The object a member function was called on.

@@ -36,6 +36,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <string>
 
 #include "MockItNow/MockItNow.h"
@@ -214,7 +215,12 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
         GuardScope guard;  // the message may run instrumented inline code
         std::string why;
         read = CygArgsRead(reg->args_plan.get(), w.frame, &ts.args_call, &why);
-        if (!read) reg->args_unread = why;
+        if (!read) {
+          Session* s = reg->session;
+          std::unique_lock<std::recursive_mutex> lock(s->mutex, std::defer_lock);
+          if (s->intercept_all_threads) lock.lock();
+          reg->args_unread = why;
+        }
       }
       if (read) {
         ts.args_call.reg = reg;

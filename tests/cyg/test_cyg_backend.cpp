@@ -683,6 +683,23 @@ TEST(CygDwarf, NoDebugInformation) {
           << failures.All();
     }
   }
+  MockItNow::Mocker mocker;
+  auto spy = MOCKITNOW_SPY(CygNoDebug);
+  EXPECT_EQ(CygCallers::NoDebug(1, 2), 12);  // the original ran
+  ASSERT_EQ(spy.CallCount(), 1u);
+  if (!kCyg || sizeof(void*) == 4) {
+    EXPECT_EQ(spy.Arg<1>(0), 2);
+  } else {
+    try {
+      (void)spy.Arg<1>(0);
+      ADD_FAILURE() << "a spy argument without debug information was returned";
+    } catch (const MockItNow::UsageError& e) {
+      EXPECT_TRUE(Contains(e.what(), "not captured")) << e.what();
+      if (kDwarfArgs) {
+        EXPECT_TRUE(Contains(e.what(), "with -g")) << e.what();
+      }
+    }
+  }
 }
 
 // `unused` has no location at the hook: nothing of the call is matched then,
