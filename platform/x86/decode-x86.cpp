@@ -181,5 +181,9 @@ EntryInfo DecodeEntry(const void* fn) {
   return info;
 }
 
+// The thunk hands the arguments over as they are: nothing to prepare.
+// (RefuseSignature is per ABI: platform-<abi>.cpp.)
+void PrepareRegistration(Registration*, const SignatureInfo&) {}
+
 }  // namespace internal
 }  // namespace MockItNow
