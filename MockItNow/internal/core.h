@@ -260,6 +260,9 @@ struct SignatureInfo {
   // Bytes of the widest GCC vector type (__m128, __m256d, __m512 ...)
   // passed or returned by value; 0 if none.
   std::size_t max_vector_size;
+  // The convention passes arguments in registers (i386 regparm, fastcall,
+  // thiscall), so a hook that runs after the prologue cannot read them.
+  bool register_args;
   int (*no_args_decide)(Registration*);
   void* no_args_target;
   // For backends that read arguments from debug information.

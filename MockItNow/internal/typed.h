@@ -1111,6 +1111,10 @@ SignatureInfo MakeSignatureInfo() {
   }
   info.max_vector_size =
       MaxVectorBytes(static_cast<typename Tr::UserSig*>(nullptr));
+  info.register_args = (Tr::kArity > 0 || Tr::kMember) &&
+                       (CC == CallConv::kRegparm1 || CC == CallConv::kRegparm2 ||
+                        CC == CallConv::kRegparm3 || CC == CallConv::kFastcall ||
+                        CC == CallConv::kThiscall);
   info.no_args_decide = &Tr::T::Decide;
   info.no_args_target = reinterpret_cast<void*>(&Tr::T::Finish);
   info.arg_specs = Tr::T::kSpecs;

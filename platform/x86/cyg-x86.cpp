@@ -324,7 +324,15 @@ bool IsArmedPad(const unsigned char*) { return false; }
 const char* PlatformName() { return mockitnow_cyg_abi_name; }
 
 std::string RefuseSignature(const SignatureInfo& sig) {
-  if (mockitnow_cyg_stack_args) return {};  // i386: the hidden pointer is on the stack
+  if (mockitnow_cyg_stack_args) {  // i386: the hidden pointer is on the stack
+    if (sig.register_args) {
+      return "its calling convention (regparm, fastcall or thiscall) passes arguments "
+             "in registers, which the prologue and the hook call have already reused "
+             "when the instrument-functions hook runs: build with "
+             "MOCKITNOW_BACKEND=fentry, or use the default (cdecl) convention";
+    }
+    return {};
+  }
   // x86-64 SysV: a class is returned in memory when it is larger than 16 bytes
   // or not trivially copyable (non-trivial for the purposes of calls).
   if (sig.ret_is_class && (sig.ret_size > 16 || !sig.ret_trivially_copyable)) {

@@ -127,6 +127,37 @@ TEST(CygReturn, StructInMemory) {
   }
 }
 
+// ---- i386 register conventions -------------------------------------------------
+#if defined(__i386__)
+// fentry sees eax/edx/ecx before anything touches them and mocks these like
+// any other function; instrument-functions runs after the prologue, so it
+// must refuse them at registration (never a mock reading stale registers).
+template <class Fn>
+void CheckRegisterConvention(Fn* fn, const char* text, int (*caller)(int, int, int)) {
+  MockItNow::Mocker mocker;
+  if (!kCyg) {
+    mocker.Register(fn, text, __FILE__, __LINE__);
+    RECORD { EXPECT_RETURN(fn(1, 2, 3), -5); }
+    REPLAY { EXPECT_EQ(caller(1, 2, 3), -5); }
+    return;
+  }
+  try {
+    mocker.Register(fn, text, __FILE__, __LINE__);
+    ADD_FAILURE() << "registration accepted " << text;
+  } catch (const MockItNow::UsageError& e) {
+    EXPECT_TRUE(Contains(e.what(), "passes arguments in registers")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "MOCKITNOW_BACKEND=fentry")) << e.what();
+  }
+  EXPECT_EQ(caller(1, 2, 3), 321);  // unregistered: the real body
+}
+TEST(CygI386, RegparmIsRefusedOrMocked) {
+  CheckRegisterConvention(&Cyg::AddRegparm, "Cyg::AddRegparm", &CygCallers::AddRegparm);
+}
+TEST(CygI386, FastcallIsRefusedOrMocked) {
+  CheckRegisterConvention(&Cyg::AddFastcall, "Cyg::AddFastcall", &CygCallers::AddFastcall);
+}
+#endif
+
 // ---- exceptions --------------------------------------------------------------
 
 TEST(CygThrow, CaughtByTheCaller) {

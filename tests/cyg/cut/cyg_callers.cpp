@@ -21,6 +21,10 @@ int LogTwice(int level) {
   Cyg::Log(level);
   return level;
 }
+#if defined(__i386__)
+int AddRegparm(int a, int b, int c) { return Cyg::AddRegparm(a, b, c); }
+int AddFastcall(int a, int b, int c) { return Cyg::AddFastcall(a, b, c); }
+#endif
 int AddOrMinusOne(int a, int b) {
   try {
     return Cyg::Add(a, b);

@@ -6,6 +6,10 @@
 
 namespace Cyg {
 int Add(int a, int b) { return a + b; }
+#if defined(__i386__)
+__attribute__((regparm(3))) int AddRegparm(int a, int b, int c) { return a + 10 * b + 100 * c; }
+__attribute__((fastcall)) int AddFastcall(int a, int b, int c) { return a + 10 * b + 100 * c; }
+#endif
 int Answer() { return 42; }
 long* Where() {
   static long here = 5;

@@ -56,6 +56,18 @@ class Counter {
 };
 }  // namespace Cyg
 
+#if defined(__i386__)
+namespace Cyg {
+// i386 conventions that pass arguments in registers (a + 10 * b + 100 * c).
+__attribute__((regparm(3))) int AddRegparm(int a, int b, int c);
+__attribute__((fastcall)) int AddFastcall(int a, int b, int c);
+}  // namespace Cyg
+namespace CygCallers {
+int AddRegparm(int a, int b, int c);
+int AddFastcall(int a, int b, int c);
+}  // namespace CygCallers
+#endif
+
 // Callers in other translation units (cut/cyg_callers.cpp), except
 // DoubledInline, which is next to Doubled so that it inlines it.
 namespace CygCallers {
