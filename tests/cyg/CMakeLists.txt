@@ -19,9 +19,15 @@ mockitnow_instrument(mockitnow_cyg_cut)
 add_library(mockitnow_cyg_cut_plain STATIC cut/cyg_plain.cpp)
 target_include_directories(mockitnow_cyg_cut_plain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The code under test as a shared library: its calls into the hook go
+# through its PLT to the executable's definition.
+add_library(mockitnow_cyg_cut_shared SHARED cut/cyg_shared.cpp cut/cyg_shared_callers.cpp)
+target_include_directories(mockitnow_cyg_cut_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_instrument(mockitnow_cyg_cut_shared)
+
 mockitnow_add_gtest(test_cyg_backend
   SOURCES test_cyg_backend.cpp
-  LIBS mockitnow_cyg_cut mockitnow_cyg_cut_plain
+  LIBS mockitnow_cyg_cut mockitnow_cyg_cut_plain mockitnow_cyg_cut_shared
   LABELS "unit;cyg")
 target_include_directories(test_cyg_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")

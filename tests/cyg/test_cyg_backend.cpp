@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cut/cyg_cut.h"
+#include "cut/cyg_shared.h"
 #include "test_support.h"
 
 using mockitnow_test::CollectFailures;
@@ -815,5 +816,61 @@ TEST(CygIdentify, InlinedCopyIsReportedNotMocked) {
   } else {
     // -mfentry: an inlined copy has no hook; it runs for real, silently.
     EXPECT_TRUE(failures.failures.empty()) << failures.All();
+  }
+}
+
+// ---- code under test in a shared library ---------------------------------------
+// The library's hook calls go through its PLT to the executable's hook;
+// registration follows the executable's PLT entry for `&CygShared::Scale`.
+
+TEST(CygShared, RecordReplayInASharedLibrary) {
+  MockItNow::Mocker mocker;
+  REGISTER(CygShared::Scale);
+  RECORD {
+    EXPECT_RETURN(CygShared::Scale(5, 2), 100);
+    if (!kArgsReadable) LAST_CALL().IgnoreArgs();
+    EXPECT_RETURN(CygShared::Scale(5, 3), 1000);
+    if (!kArgsReadable) LAST_CALL().IgnoreArgs();
+  }
+  REPLAY { EXPECT_EQ(CygShared::ScaleTwice(5), 1100); }
+}
+
+TEST(CygShared, WrongArgumentInASharedLibrary) {
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(CygShared::Scale).With(4, 2).Return(1);
+    MOCKITNOW_EXPECT_CALL(CygShared::Scale).With(4, 3).Return(2);
+    CygShared::ScaleTwice(6);
+  }
+  EXPECT_TRUE(failures.Has(Kind::kWrongArguments)) << failures.All();
+  if (kArgsReadable) {
+    EXPECT_TRUE(Contains(failures.All(), "argument 0 is 6, expected 4")) << failures.All();
+  } else {
+    EXPECT_TRUE(Contains(failures.All(), kNeedsArgs)) << failures.All();
+  }
+}
+
+TEST(CygShared, ThrowAndCallThroughInASharedLibrary) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(CygShared::Scale).Throw(std::runtime_error("in the .so"));
+  EXPECT_THROW(CygShared::ScaleTwice(1), std::runtime_error);
+  MOCKITNOW_EXPECT_CALL(CygShared::Scale).CallOriginal().Times(2);
+  EXPECT_EQ(CygShared::ScaleTwice(7), 35);  // the real bodies: 14 + 21
+}
+
+TEST(CygShared, StructInMemoryInASharedLibrary) {
+  MockItNow::Mocker mocker;
+  if (kSretMockable) {
+    MOCKITNOW_EXPECT_CALL(CygShared::Label).Return(std::string("mocked"));
+    EXPECT_EQ(CygShared::LabelLength("x"), 6u);
+  } else {
+    try {
+      REGISTER(CygShared::Label);
+      ADD_FAILURE() << "registration accepted a struct returned in memory";
+    } catch (const MockItNow::UsageError& e) {
+      EXPECT_TRUE(Contains(e.what(), "in memory")) << e.what();
+    }
+    EXPECT_EQ(CygShared::LabelLength("x"), 3u);
   }
 }
