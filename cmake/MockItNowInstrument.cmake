@@ -5,7 +5,8 @@
 # Default: -pg -mfentry, every function starts with `call __fentry__` (about
 # one extra call and a byte test per call while nothing is mocked).
 # PATCHABLE: -fpatchable-function-entry=5, every function starts with a
-# 5-byte NOP pad (gcc: five 1-byte NOPs, clang: one 5-byte NOP) that costs
+# 5-byte NOP pad (gcc: five 1-byte NOPs, clang: one 5-byte NOP on x86-64,
+# 2+2+1 bytes of NOPs on i386) that costs
 # next to nothing; registering a function patches its pad into a call to the
 # hook and the end of the Mocker restores the NOPs (docs/performance.md has
 # the threading rule).
@@ -31,11 +32,6 @@ function(mockitnow_instrument target)
   endif()
   if(NOT DEFINED MOCKITNOW_BACKEND OR MOCKITNOW_BACKEND STREQUAL "fentry")
     if(MIN_PATCHABLE)
-      if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-        message(FATAL_ERROR "mockitnow_instrument(${target} PATCHABLE): not supported "
-                            "with clang on i386 yet (its patched pads fail the tests); "
-                            "use the default -pg -mfentry hook")
-      endif()
       set(_flags -fpatchable-function-entry=5)
     else()
       set(_flags -pg -mfentry)

@@ -123,16 +123,11 @@ endforeach()
 
 # Patchable entries are tested in every configuration: test_patchable links
 # its own PATCHABLE build of the basic code under test.
-# (PATCHABLE is refused for clang on i386: see cmake/MockItNowInstrument.cmake.)
-# Nor is it tested under sanitizers yet (its four tests fail in x64-clang-asan).
-if(NOT (CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang") AND
-   NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
-  add_library(mockitnow_cut_patchable STATIC cut/basics.cpp cut/callers.cpp)
-  target_include_directories(mockitnow_cut_patchable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  mockitnow_instrument(mockitnow_cut_patchable PATCHABLE)
-  mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
-                      LIBS mockitnow_cut_patchable mockitnow_cut_plain)
-endif()
+add_library(mockitnow_cut_patchable STATIC cut/basics.cpp cut/callers.cpp)
+target_include_directories(mockitnow_cut_patchable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_instrument(mockitnow_cut_patchable PATCHABLE)
+mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
+                    LIBS mockitnow_cut_patchable mockitnow_cut_plain)
 
 # REGISTER(Class::VirtualMethod) finds the vtable with dlsym: the
 # executable's symbols must be in its dynamic symbol table.

@@ -15,15 +15,27 @@ extern "C" void __fentry__();
 
 namespace {
 
+bool IsEndbr(const unsigned char* p) {
+  return p[0] == 0xf3 && p[1] == 0x0f && p[2] == 0x1e && (p[3] == 0xfa || p[3] == 0xfb);
+}
+
+// Where the pad starts: after endbr64/endbr32 (CET) and after clang's
+// -fsanitize=function signature (`eb 06 76 32` + 4 bytes, the x64-clang-asan
+// leg), in the order the compilers place them.
 const unsigned char* Pad(const void* fn) {
   auto* p = static_cast<const unsigned char*>(fn);
-  if (p[0] == 0xf3 && p[1] == 0x0f && p[2] == 0x1e && p[3] == 0xfa) p += 4;  // endbr64
+  if (IsEndbr(p)) p += 4;
+  if (p[0] == 0xeb && p[1] == 0x06 && p[2] == 0x76 && p[3] == 0x32) p += 8;
+  if (IsEndbr(p)) p += 4;
   return p;
 }
 
+// The three pads the compilers emit (decode-x86.cpp accepts any 5 bytes of
+// whole NOPs; the test pins the forms actually seen).
 bool IsNopPad(const unsigned char* p) {
   static const unsigned char gcc[5] = {0x90, 0x90, 0x90, 0x90, 0x90};
-  return std::memcmp(p, gcc, 5) == 0 ||
+  static const unsigned char clang_i386[5] = {0x66, 0x90, 0x66, 0x90, 0x90};
+  return std::memcmp(p, gcc, 5) == 0 || std::memcmp(p, clang_i386, 5) == 0 ||
          (p[0] == 0x0f && p[1] == 0x1f && p[2] == 0x44 && p[3] == 0x00);
 }
 
@@ -78,17 +90,22 @@ TEST(Patchable, CallThroughRunsTheBodyPastThePad) {
   EXPECT_EQ(mocker.CallCount(&Basics::Twice), 1u);
 }
 
-// clang's pad is one instruction, patched with one atomic store: another
-// thread may run the function while it is patched and restored. (gcc's five
-// 1-byte NOPs are not safe for this; see docs/performance.md.)
+// clang's x86-64 pad is one instruction, patched with one atomic store:
+// another thread may run the function while it is patched and restored. The
+// other pads are several NOPs and not safe for this (docs/performance.md), so
+// for them the form the threading rule is about is pinned instead.
 #if !defined(__clang__)
-// gcc pads with five 1-byte NOPs: patching them while another thread runs the
-// function is unsafe, which is why the threading rule exists (and no
-// concurrent test is run for gcc). Pin the pad form the rule is about.
 TEST(Patchable, GccPadIsFiveOneByteNops) {
   const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
   const unsigned char five_nops[5] = {0x90, 0x90, 0x90, 0x90, 0x90};
   EXPECT_EQ(std::memcmp(pad, five_nops, 5), 0);
+}
+#elif !defined(__x86_64__)
+// clang's i386 backend caps NOPs at 2 bytes whatever the -march.
+TEST(Patchable, ClangI386PadIsThreeNops) {
+  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
+  const unsigned char three_nops[5] = {0x66, 0x90, 0x66, 0x90, 0x90};
+  EXPECT_EQ(std::memcmp(pad, three_nops, 5), 0);
 }
 #else
 TEST(Patchable, SingleNopPadCanBePatchedWhileAnotherThreadRunsIt) {
@@ -114,4 +131,4 @@ TEST(Patchable, SingleNopPadCanBePatchedWhileAnotherThreadRunsIt) {
   EXPECT_EQ(wrong.load(), 0);
   EXPECT_GT(calls.load(), 0);
 }
-#endif  // __clang__
+#endif  // clang x86-64

@@ -7,8 +7,11 @@
 //   [endbr64|endbr32] e8 rel32        direct call (clang, gcc -fno-pie, i386)
 //   [endbr64]         ff 15 disp32    call through the GOT (gcc PIE)
 //   [endbr64]         67 e8 rel32     GOT call relaxed by the linker
-//   [endbr64]         90 90 90 90 90  patchable pad, gcc  } -fpatchable-
-//   [endbr64]         0f 1f 44 00 xx  patchable pad, clang} function-entry=5
+//   [endbr64]         90 90 90 90 90  patchable pad, gcc        } -fpatchable-
+//   [endbr64]         0f 1f 44 00 xx  patchable pad, clang x86-64} function-
+//   [endbr32]         66 90 66 90 90  patchable pad, clang i386  } entry=5
+// (clang's i386 backend never emits a NOP longer than 2 bytes, whatever the
+// -march; any 5 bytes made of whole NOP instructions are taken as a pad)
 // (a pad patched by ArmPad is an e8 rel32 to the hook or to a nearby jump
 // to it; either way site = pad + 5).
 // clang 14-16 -fsanitize=function (part of -fsanitize=undefined) puts an
@@ -101,6 +104,28 @@ std::string FirstBytes(const Byte* p) {
   return s;
 }
 
+// True if the 5 bytes at `p` are whole NOP instructions (and nothing else):
+// 90, 66 90, 0f 1f 00, 0f 1f 40 xx, 0f 1f 44 00 xx.
+bool IsNopPad(const Byte* p) {
+  int n = 0;
+  while (n < 5) {
+    const Byte* q = p + n;
+    int len = 0;
+    if (q[0] == 0x90) {
+      len = 1;
+    } else if (q[0] == 0x66 && q[1] == 0x90) {
+      len = 2;
+    } else if (q[0] == 0x0f && q[1] == 0x1f) {
+      if (q[2] == 0x00) len = 3;
+      else if (q[2] == 0x40) len = 4;
+      else if (q[2] == 0x44 && q[3] == 0x00) len = 5;
+    }
+    if (len == 0 || n + len > 5) return false;  // not a NOP, or longer than the pad
+    n += len;
+  }
+  return true;
+}
+
 }  // namespace
 
 // clang's -fsanitize=function prologue (see the top of the file).
@@ -125,9 +150,7 @@ EntryInfo DecodeEntry(const void* fn) {
     info.site = q + 5;
     info.pad = q;
     return info;
-  } else if ((q[0] == 0x90 && q[1] == 0x90 && q[2] == 0x90 && q[3] == 0x90 &&
-              q[4] == 0x90) ||
-             (q[0] == 0x0f && q[1] == 0x1f && q[2] == 0x44 && q[3] == 0x00)) {
+  } else if (IsNopPad(q)) {
     info.entry = entry;
     info.site = q + 5;
     info.pad = q;

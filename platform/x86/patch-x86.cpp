@@ -1,8 +1,10 @@
 // Patchable entries: turns a -fpatchable-function-entry=5 NOP pad into
 // `call __fentry__` while a function is registered, and back afterwards.
 //
-// The pad is 5 bytes at the function's entry (after endbr64 if CET is on):
-// gcc emits five 1-byte NOPs, clang one 5-byte NOP (0f 1f 44 00 xx). The
+// The pad is 5 bytes at the function's entry (after endbr64 if CET is on,
+// and after clang's -fsanitize=function signature): gcc emits five 1-byte
+// NOPs, clang on x86-64 one 5-byte NOP (0f 1f 44 00 xx), clang on i386
+// three (66 90 66 90 90: its i386 backend emits no NOP longer than 2). The
 // patch is `e8 rel32` to the hook, or, when the hook is beyond +-2 GiB (code
 // under test in a shared library mapped far away), to a 14-byte
 // `jmp *0(%rip); .quad __fentry__` stub mapped within reach. Both leave the
@@ -13,12 +15,13 @@
 //    when they do not cross an 8-byte boundary, else an aligned 16-byte
 //    lock cmpxchg16b when they do not cross a 16-byte boundary. A thread
 //    that fetches the pad sees either all old or all new bytes.
-//  - That makes patching safe against other threads for clang's pad (one
-//    instruction: a thread is before it or past it). gcc's pad is five
-//    instructions: a thread stopped between two of its NOPs would resume in
-//    the middle of the new call. So register (and end the Mocker) while no
-//    other thread can be running a gcc-padded function being registered;
-//    that is the same rule InterceptAllThreads() already states.
+//  - That makes patching safe against other threads for clang's x86-64 pad
+//    (one instruction: a thread is before it or past it). gcc's pad, and
+//    clang's on i386, are several instructions: a thread stopped between two
+//    of the NOPs would resume in the middle of the new call. So register (and
+//    end the Mocker) while no other thread can be running a multi-NOP-padded
+//    function being registered; that is the same rule InterceptAllThreads()
+//    already states.
 //  - A pad crossing a 16-byte boundary (only possible for unaligned -O0
 //    gcc code) is written with a plain copy: the same rule applies.
 //  - Page protection: the page is made writable for the store and set back
