@@ -51,6 +51,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfigVersion.cmake
               cmake/MockItNowInstrument.cmake
+              cmake/MockItNowNoPatchableRecords.ld
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow)
 
 if(MOCKITNOW_BUILD_TESTS OR MOCKITNOW_BUILD_EXAMPLES)

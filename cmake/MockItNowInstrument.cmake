@@ -60,6 +60,17 @@ function(mockitnow_instrument target)
     set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE OFF)
   endif()
   target_compile_options(${target} ${_scope} $<$<COMPILE_LANGUAGE:C,CXX>:${_flags}>)
+  if(MIN_PATCHABLE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # gcc's pad records break links that drop a COMDAT copy from this target
+    # (the script says why); whatever links the target gets the discard, so
+    # a static library passes it on.
+    set(_link_scope PRIVATE)
+    if(_type MATCHES "^(STATIC|OBJECT|INTERFACE)_LIBRARY$")
+      set(_link_scope INTERFACE)
+    endif()
+    target_link_options(${target} ${_link_scope}
+      "LINKER:-T,${CMAKE_CURRENT_FUNCTION_LIST_DIR}/MockItNowNoPatchableRecords.ld")
+  endif()
   if(_type STREQUAL "SHARED_LIBRARY" OR _type STREQUAL "MODULE_LIBRARY")
     # Bind the library's PLT at load time: clang's hook call goes through
     # __fentry__@plt, and registration must see where that slot leads.

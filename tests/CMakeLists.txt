@@ -1,6 +1,22 @@
 # MockItNow's test suite: GoogleTest executables, one per component, over
 # code under test ("cut") built with mockitnow_instrument().
 
+# Every code-under-test library of the suite (here, cyg/ and hardcases/) is
+# instrumented through this, so MOCKITNOW_PATCHABLE_TESTS=ON runs the whole
+# behaviour suite over patchable NOP pads instead of -pg -mfentry.
+function(mockitnow_test_instrument target)
+  if(MOCKITNOW_PATCHABLE_TESTS)
+    mockitnow_instrument(${target} PATCHABLE)
+  else()
+    mockitnow_instrument(${target})
+  endif()
+endfunction()
+# Tests that are about the hook's form (what -pg -mfentry calls, and how)
+# check the other behaviour under PATCHABLE instead of being skipped.
+if(MOCKITNOW_PATCHABLE_TESTS)
+  add_compile_definitions(MOCKITNOW_PATCHABLE_TESTS=1)
+endif()
+
 # The backend comparison suite (both backends); with instrument-functions it
 # is the only one.
 add_subdirectory(cyg)
@@ -16,11 +32,7 @@ add_library(mockitnow_cut STATIC
   cut/basics.cpp
   cut/callers.cpp)
 target_include_directories(mockitnow_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-if(MOCKITNOW_PATCHABLE_TESTS)
-  mockitnow_instrument(mockitnow_cut PATCHABLE)  # NOP pads patched on registration
-else()
-  mockitnow_instrument(mockitnow_cut)
-endif()
+mockitnow_test_instrument(mockitnow_cut)
 
 # Built WITHOUT instrumentation: registering these must fail clearly.
 add_library(mockitnow_cut_plain STATIC cut/plain.cpp)
@@ -35,7 +47,7 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4)
     cut/i386_conventions.cpp
     cut/i386_conventions_callers.cpp)
   target_include_directories(mockitnow_cut_i386 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  mockitnow_instrument(mockitnow_cut_i386)
+  mockitnow_test_instrument(mockitnow_cut_i386)
   list(APPEND MOCKITNOW_TEST_LIBS mockitnow_cut_i386)
 endif()
 
@@ -82,14 +94,14 @@ set(MOCKITNOW_CUT_functions cut/functions_static.cpp cut/functions_callers.cpp
 add_library(mockitnow_cut_shared SHARED cut/functions_shared.cpp
                                         cut/functions_shared_callers.cpp)
 target_include_directories(mockitnow_cut_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-mockitnow_instrument(mockitnow_cut_shared)
+mockitnow_test_instrument(mockitnow_cut_shared)
 set(MOCKITNOW_LIBS_functions mockitnow_cut_shared ${CMAKE_DL_LIBS})
 # A plugin that is only dlopen()ed, not on the executable's link line.
 # test_plugin needs no ENABLE_EXPORTS (ld exports the executable's
 # __fentry__ because libc.so defines one); test_plugin_hidden hides it with
 # --exclude-libs,ALL and must get a clear error.
 add_library(mockitnow_cut_plugin MODULE cut/plugin.cpp cut/plugin_callers.cpp)
-mockitnow_instrument(mockitnow_cut_plugin)
+mockitnow_test_instrument(mockitnow_cut_plugin)
 set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
 # The shared library again, from a non-PIE executable (see test_nopie.cpp).
 set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)
@@ -110,11 +122,7 @@ foreach(t IN LISTS MOCKITNOW_TESTS)
   if(MOCKITNOW_CUT_${t})
     add_library(mockitnow_cut_${t} STATIC ${MOCKITNOW_CUT_${t}})
     target_include_directories(mockitnow_cut_${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-    if(MOCKITNOW_PATCHABLE_TESTS)
-      mockitnow_instrument(mockitnow_cut_${t} PATCHABLE)
-    else()
-      mockitnow_instrument(mockitnow_cut_${t})
-    endif()
+    mockitnow_test_instrument(mockitnow_cut_${t})
     list(APPEND _libs mockitnow_cut_${t})
   endif()
   mockitnow_add_gtest(test_${t} SOURCES test_${t}.cpp ${MOCKITNOW_SRCS_${t}}

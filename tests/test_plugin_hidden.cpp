@@ -7,6 +7,11 @@
 // Normally nothing is needed: glibc defines __fentry__, and GNU ld exports an
 // executable's definition of any symbol a linked shared library defines, so
 // MockItNow's wins without ENABLE_EXPORTS (test_plugin.cpp).
+//
+// With MOCKITNOW_PATCHABLE_TESTS the plugin has NOP pads, which name no
+// symbol: ArmPad writes a call to MockItNow's thunk by address (through a
+// nearby stub, the plugin being mapped far away), so hiding __fentry__ does
+// not matter and registration must work instead.
 #include <dlfcn.h>
 
 #include <string>
@@ -23,6 +28,7 @@ TEST(PluginHiddenFentry, TheVisibleFentryIsGlibcs) {
   EXPECT_NE(seen, reinterpret_cast<void*>(&__fentry__));
 }
 
+#if !MOCKITNOW_PATCHABLE_TESTS
 TEST(PluginHiddenFentry, RegistrationIsAClearError) {
   void* handle = dlopen(MOCKITNOW_PLUGIN_PATH, RTLD_NOW | RTLD_LOCAL);
   ASSERT_NE(handle, nullptr) << dlerror();
@@ -44,3 +50,19 @@ TEST(PluginHiddenFentry, RegistrationIsAClearError) {
   EXPECT_EQ(twice(4), 8);  // and it still runs for real
   dlclose(handle);
 }
+#else
+TEST(PluginHiddenFentry, PatchedPadNeedsNoVisibleFentry) {
+  void* handle = dlopen(MOCKITNOW_PLUGIN_PATH, RTLD_NOW | RTLD_LOCAL);
+  ASSERT_NE(handle, nullptr) << dlerror();
+  using Fn = int (*)(int);
+  auto twice = reinterpret_cast<Fn>(dlsym(handle, "PluginTwice"));
+  ASSERT_NE(twice, nullptr);
+  {
+    MockItNow::Mocker mocker;
+    mocker.Register(twice, "PluginTwice").DefaultReturn(7);
+    EXPECT_EQ(twice(4), 7);
+  }
+  EXPECT_EQ(twice(4), 8);  // the NOPs are back
+  dlclose(handle);
+}
+#endif  // MOCKITNOW_PATCHABLE_TESTS

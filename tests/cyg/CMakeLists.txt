@@ -8,7 +8,7 @@ add_compile_options(-Wall -Wextra)
 
 add_library(mockitnow_cyg_cut STATIC cut/cyg_cut.cpp cut/cyg_callers.cpp)
 target_include_directories(mockitnow_cyg_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-mockitnow_instrument(mockitnow_cyg_cut)
+mockitnow_test_instrument(mockitnow_cyg_cut)
 
 # Built WITHOUT instrumentation: registering it must fail clearly.
 add_library(mockitnow_cyg_cut_plain STATIC cut/cyg_plain.cpp)

@@ -24,7 +24,7 @@ if(_hc_64)
   set_source_files_properties(cut/fp_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
 target_include_directories(hc_cut_fp PUBLIC ${_hc_dir} ${_hc_dir}/..)
-mockitnow_instrument(hc_cut_fp)
+mockitnow_test_instrument(hc_cut_fp)
 
 set(_hc_fp_srcs test_fp.cpp fp_avx_driver.cpp)
 if(_hc_64)
@@ -43,14 +43,14 @@ target_include_directories(test_hc_fp PRIVATE ${_hc_dir} ${_hc_dir}/..)
 # ---- 4.2 FP environment --------------------------------------------------------
 add_library(hc_cut_fpenv STATIC cut/fpenv.cpp)
 target_include_directories(hc_cut_fpenv PUBLIC ${_hc_dir} ${_hc_dir}/..)
-mockitnow_instrument(hc_cut_fpenv)
+mockitnow_test_instrument(hc_cut_fpenv)
 mockitnow_add_gtest(test_hc_fpenv SOURCES test_fpenv.cpp LIBS hc_cut_fpenv LABELS hardcases)
 
 # ---- 4.3 ABI corpus ------------------------------------------------------------
 add_library(hc_cut_abi STATIC cut/abi.cpp cut/abi_tail.cpp cut/abi_tail2.cpp)
 target_link_libraries(hc_cut_abi PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
 target_include_directories(hc_cut_abi PUBLIC ${_hc_dir} ${_hc_dir}/..)
-mockitnow_instrument(hc_cut_abi)
+mockitnow_test_instrument(hc_cut_abi)
 mockitnow_add_gtest(test_hc_abi SOURCES test_abi.cpp LIBS hc_cut_abi LABELS hardcases)
 
 # Variadic functions are refused at compile time, with a message saying so.
@@ -67,7 +67,7 @@ add_library(hc_cut_hazards STATIC cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_i
                                   cut/hz_icf_on.cpp)
 target_include_directories(hc_cut_hazards PUBLIC ${_hc_dir} ${_hc_dir}/..)
 target_link_libraries(hc_cut_hazards PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
-mockitnow_instrument(hc_cut_hazards)
+mockitnow_test_instrument(hc_cut_hazards)
 set_source_files_properties(cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
   PROPERTIES COMPILE_OPTIONS "-O2")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -83,7 +83,7 @@ mockitnow_add_gtest(test_hc_hazards SOURCES test_hazards.cpp
 # ---- 4.5 exceptions --------------------------------------------------------------
 add_library(hc_cut_exc STATIC cut/exc_levels.cpp cut/exc_leaf.cpp)
 target_include_directories(hc_cut_exc PUBLIC ${_hc_dir} ${_hc_dir}/..)
-mockitnow_instrument(hc_cut_exc)
+mockitnow_test_instrument(hc_cut_exc)
 set_source_files_properties(cut/exc_levels.cpp cut/exc_leaf.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 mockitnow_add_gtest(test_hc_exceptions SOURCES test_exceptions.cpp LIBS hc_cut_exc
   LABELS hardcases)
