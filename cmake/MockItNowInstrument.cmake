@@ -5,7 +5,8 @@
 # Default: -pg -mfentry, every function starts with `call __fentry__` (about
 # one extra call and a byte test per call while nothing is mocked).
 # PATCHABLE: -fpatchable-function-entry=5, every function starts with a
-# 5-byte NOP pad (gcc: five 1-byte NOPs, clang: one 5-byte NOP) that costs
+# 5-byte NOP pad (gcc: five 1-byte NOPs, clang: one 5-byte NOP on x86-64,
+# 2+2+1 bytes of NOPs on i386) that costs
 # next to nothing; registering a function patches its pad into a call to the
 # hook and the end of the Mocker restores the NOPs (docs/performance.md has
 # the threading rule).
@@ -31,11 +32,6 @@ function(mockitnow_instrument target)
   endif()
   if(NOT DEFINED MOCKITNOW_BACKEND OR MOCKITNOW_BACKEND STREQUAL "fentry")
     if(MIN_PATCHABLE)
-      if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-        message(FATAL_ERROR "mockitnow_instrument(${target} PATCHABLE): not supported "
-                            "with clang on i386 yet (its patched pads fail the tests); "
-                            "use the default -pg -mfentry hook")
-      endif()
       set(_flags -fpatchable-function-entry=5)
     else()
       set(_flags -pg -mfentry)
@@ -76,6 +72,17 @@ function(mockitnow_instrument target)
     set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE OFF)
   endif()
   target_compile_options(${target} ${_scope} $<$<COMPILE_LANGUAGE:C,CXX>:${_flags}>)
+  if(MIN_PATCHABLE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # gcc's pad records break links that drop a COMDAT copy from this target
+    # (the script says why); whatever links the target gets the discard, so
+    # a static library passes it on.
+    set(_link_scope PRIVATE)
+    if(_type MATCHES "^(STATIC|OBJECT|INTERFACE)_LIBRARY$")
+      set(_link_scope INTERFACE)
+    endif()
+    target_link_options(${target} ${_link_scope}
+      "LINKER:-T,${CMAKE_CURRENT_FUNCTION_LIST_DIR}/MockItNowNoPatchableRecords.ld")
+  endif()
   if(_type STREQUAL "SHARED_LIBRARY" OR _type STREQUAL "MODULE_LIBRARY")
     # Bind the library's PLT at load time: clang's hook call goes through
     # __fentry__@plt, and registration must see where that slot leads.

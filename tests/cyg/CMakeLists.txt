@@ -13,7 +13,7 @@ set_source_files_properties(cut/cyg_nodebug.cpp PROPERTIES COMPILE_OPTIONS -g0)
 # Unoptimised whatever the build type: clang -O0's DWARF is wrong at the hook.
 set_source_files_properties(cut/cyg_o0.cpp PROPERTIES COMPILE_OPTIONS -O0)
 target_include_directories(mockitnow_cyg_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-mockitnow_instrument(mockitnow_cyg_cut)
+mockitnow_test_instrument(mockitnow_cyg_cut)
 
 # Built WITHOUT instrumentation: registering it must fail clearly.
 add_library(mockitnow_cyg_cut_plain STATIC cut/cyg_plain.cpp)
