@@ -23,7 +23,7 @@ target_include_directories(mockitnow_cyg_cut_plain PUBLIC ${CMAKE_CURRENT_SOURCE
 # through its PLT to the executable's definition.
 add_library(mockitnow_cyg_cut_shared SHARED cut/cyg_shared.cpp cut/cyg_shared_callers.cpp)
 target_include_directories(mockitnow_cyg_cut_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-mockitnow_instrument(mockitnow_cyg_cut_shared)
+mockitnow_test_instrument(mockitnow_cyg_cut_shared)
 
 mockitnow_add_gtest(test_cyg_backend
   SOURCES test_cyg_backend.cpp

@@ -91,6 +91,8 @@ mockitnow_add_gtest(test_hc_hazards SOURCES test_hazards.cpp
 # functions are one address and MockItNow must refuse the second.
 add_library(hc_cut_icf_link STATIC cut/hz_icf_link.cpp)
 target_include_directories(hc_cut_icf_link PUBLIC ${_hc_dir} ${_hc_dir}/..)
+# Always -pg -mfentry (also on the PATCHABLE legs): gold, which does the
+# folding, does not take the INSERT script PATCHABLE adds for gcc.
 mockitnow_instrument(hc_cut_icf_link)
 target_compile_options(hc_cut_icf_link PRIVATE -O2 -ffunction-sections)
 mockitnow_add_gtest(test_hc_icf_linked SOURCES test_icf_linked.cpp LIBS hc_cut_icf_link
