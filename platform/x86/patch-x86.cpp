@@ -195,7 +195,9 @@ bool ArmPad(const EntryInfo& info, std::string* error) {
   const Byte* hook = reinterpret_cast<const Byte*>(&__fentry__);
   const Byte* target = hook;
   static const bool force_stub = std::getenv("MOCKITNOW_FORCE_PAD_STUB") != nullptr;
-  if (force_stub || !Reachable(site, hook)) {
+  // On i386 rel32 wraps around the whole address space: every hook is in
+  // reach, there is no stub, and forcing one must not make registration fail.
+  if (k64 && (force_stub || !Reachable(site, hook))) {
     target = NearStub(site, hook, error);
     if (!target) return false;
   }
