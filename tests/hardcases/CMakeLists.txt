@@ -95,6 +95,11 @@ target_include_directories(hc_cut_icf_link PUBLIC ${_hc_dir} ${_hc_dir}/..)
 # folding, does not take the INSERT script PATCHABLE adds for gcc.
 mockitnow_instrument(hc_cut_icf_link)
 target_compile_options(hc_cut_icf_link PRIVATE -O2 -ffunction-sections)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  # UBSan's checks point at per-function source locations, which makes the
+  # two functions' relocations differ: the linker would not fold them.
+  target_compile_options(hc_cut_icf_link PRIVATE -fno-sanitize=all)
+endif()
 mockitnow_add_gtest(test_hc_icf_linked SOURCES test_icf_linked.cpp LIBS hc_cut_icf_link
   LABELS hardcases)
 target_link_options(test_hc_icf_linked PRIVATE -fuse-ld=gold -Wl,--icf=all)
