@@ -290,19 +290,19 @@ Session::~Session() {
   g_all_threads_session.compare_exchange_strong(self, nullptr);
 }
 
-void Session::Insert(Registration* reg) {
+void Session::Insert(const void* key, Registration* reg) {
   if ((table_used_ + 1) * 2 > table_.size()) {
     std::vector<std::pair<const void*, Registration*>> old;
     old.swap(table_);
     table_.assign(old.size() * 2, {nullptr, nullptr});
     table_used_ = 0;
     for (auto& kv : old)
-      if (kv.first) Insert(kv.second);
+      if (kv.first) Insert(kv.first, kv.second);
   }
   std::size_t mask = table_.size() - 1;
-  for (std::size_t i = Hash(reg->site, mask);; i = (i + 1) & mask) {
+  for (std::size_t i = Hash(key, mask);; i = (i + 1) & mask) {
     if (!table_[i].first) {
-      table_[i] = {reg->site, reg};
+      table_[i] = {key, reg};
       ++table_used_;
       return;
     }
@@ -443,7 +443,8 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->loc = {file, line};
   PrepareRegistration(reg.get(), sig);
   Registration* raw = reg.get();
-  Insert(raw);
+  Insert(raw->site, raw);
+  if (info.alias && info.alias != info.site && !Lookup(info.alias)) Insert(info.alias, raw);
   FilterAdd(raw->site);
   if (regs_.empty()) {
     ++g_active_sessions;

@@ -320,7 +320,7 @@ class Session {
   std::recursive_mutex mutex;  // taken by trampolines when intercept_all_threads
 
  private:
-  void Insert(Registration* reg);
+  void Insert(const void* key, Registration* reg);
   void WatchClones(const Registration* reg);
   ExpectationBase* Default(Registration* reg);
 

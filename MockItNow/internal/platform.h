@@ -60,6 +60,9 @@ struct EntryInfo {
   // Non-null: the hook "call" is a patchable pad (NOPs until ArmPad) at pad;
   // site == pad + 5 either way, so the thunk sees the same return address.
   const unsigned char* pad = nullptr;
+  // Another address the hook may report for the same function (a canonical
+  // PLT stub; instrument-functions only), registered as a second key.
+  const unsigned char* alias = nullptr;
   std::string error;                     // non-empty: cannot be mocked, and why
 };
 

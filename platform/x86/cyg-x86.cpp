@@ -32,6 +32,9 @@
 #include <unistd.h>
 #include <unwind.h>
 
+#include <link.h>  // dl_iterate_phdr, ElfW
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -107,6 +110,37 @@ const Byte* Absolute32(std::int32_t v) {
 
 // A PLT stub (ff 25 / bnd ff 25, optionally after endbr) jumps through a GOT
 // slot: return what the slot holds, or `p` itself.
+// i386 PIC PLT stubs jump through %ebx, which holds the module's
+// _GLOBAL_OFFSET_TABLE_ (DT_PLTGOT). Found from the module's PT_DYNAMIC; ld.so
+// may or may not have relocated d_ptr in place, so a value outside the
+// module's mapping gets the load bias added.
+struct PltGotQuery {
+  std::uintptr_t address;
+  std::uintptr_t got = 0;
+};
+int FindPltGot(struct dl_phdr_info* info, std::size_t, void* arg) {
+  auto* q = static_cast<PltGotQuery*>(arg);
+  std::uintptr_t lo = ~std::uintptr_t{0}, hi = 0;
+  const ElfW(Dyn)* dyn = nullptr;
+  for (int i = 0; i < info->dlpi_phnum; ++i) {
+    const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+    if (ph.p_type == PT_LOAD) {
+      lo = std::min<std::uintptr_t>(lo, info->dlpi_addr + ph.p_vaddr);
+      hi = std::max<std::uintptr_t>(hi, info->dlpi_addr + ph.p_vaddr + ph.p_memsz);
+    } else if (ph.p_type == PT_DYNAMIC) {
+      dyn = reinterpret_cast<const ElfW(Dyn)*>(info->dlpi_addr + ph.p_vaddr);
+    }
+  }
+  if (q->address < lo || q->address >= hi) return 0;  // another module
+  for (; dyn && dyn->d_tag != DT_NULL; ++dyn) {
+    if (dyn->d_tag != DT_PLTGOT) continue;
+    std::uintptr_t v = dyn->d_un.d_ptr;
+    if (v < lo || v >= hi) v += info->dlpi_addr;
+    q->got = v;
+  }
+  return 1;
+}
+
 const Byte* FollowPlt(const Byte* p, SafeReader& mem) {
   for (int hop = 0; hop < 4; ++hop) {
     Byte b[12];
@@ -115,9 +149,17 @@ const Byte* FollowPlt(const Byte* p, SafeReader& mem) {
     if (b[0] == 0xf3 && b[1] == 0x0f && b[2] == 0x1e && (b[3] == 0xfa || b[3] == 0xfb))
       i = 4;
     if (b[i] == 0xf2) ++i;  // bnd
-    if (b[i] != 0xff || b[i + 1] != 0x25) return p;
-    const Byte* slot =
-        k64 ? p + i + 6 + Rel32(b + i + 2) : Absolute32(Rel32(b + i + 2));
+    const Byte* slot = nullptr;
+    if (b[i] == 0xff && b[i + 1] == 0x25) {  // jmp *slot (rip-relative / absolute)
+      slot = k64 ? p + i + 6 + Rel32(b + i + 2) : Absolute32(Rel32(b + i + 2));
+    } else if (!k64 && b[i] == 0xff && b[i + 1] == 0xa3) {  // jmp *disp32(%ebx)
+      PltGotQuery q{reinterpret_cast<std::uintptr_t>(p)};
+      dl_iterate_phdr(&FindPltGot, &q);
+      if (!q.got) return p;
+      slot = reinterpret_cast<const Byte*>(q.got + static_cast<std::uintptr_t>(Rel32(b + i + 2)));
+    } else {
+      return p;
+    }
     const Byte* next;
     if (!mem.Read(slot, &next, sizeof next)) return p;
     p = next;
@@ -178,13 +220,13 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   if (!target) return;
   ThreadState& ts = TS();
   Registration* reg = ts.current;
-  if (ts.bypass == fn) {  // call-through: this entry runs the real body
+  if (ts.bypass == reg->entry) {  // call-through: this entry runs the real body
     ts.bypass = nullptr;
     ts.current = nullptr;
     return;
   }
   void* here = _Unwind_FindEnclosingFunction(ra);
-  if (here != fn) {
+  if (here != reg->entry) {
     // An inlined (or cloned) copy of the function: nothing to return from.
     ts.current = nullptr;
     ReportOnce(reg, [&] {
@@ -288,6 +330,9 @@ EntryInfo DecodeEntry(const void* fn) {
   }
   if (FindHookCall(entry, mem)) {
     info.site = entry;  // the hook sees this_fn: the entry is the key
+    // A non-PIE i386 executable makes its PLT stub the function's canonical
+    // address, which the library's code then passes as this_fn too.
+    if (entry != fn) info.alias = static_cast<const unsigned char*>(fn);
     return info;
   }
   info.error = "its code at " + Hex(entry) + " does not call __cyg_profile_func_enter "
