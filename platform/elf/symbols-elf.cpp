@@ -151,7 +151,9 @@ bool LookupCodeSymbol(const void* fn, CodeSymbol* out) {
   for (auto it = std::lower_bound(obj->syms.begin(), obj->syms.end(), at,
                                   [](const Sym& s, std::uintptr_t a) { return s.address < a; });
        it != obj->syms.end() && it->address == at; ++it) {
-    if (&*it != found && it->name != found->name) out->aliases.push_back(it->name);
+    // gcc's own local aliases (`F.localalias`) are F itself, not another function.
+    if (&*it != found && it->name != found->name && it->name.find('.') == std::string::npos)
+      out->aliases.push_back(it->name);
   }
   out->symbol = found->name;
   out->begin = fn;
