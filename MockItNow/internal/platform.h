@@ -93,8 +93,6 @@ struct CodeClone {
 };
 struct CodeSymbol {
   std::string symbol;  // mangled
-  const void* begin = nullptr;
-  std::size_t size = 0;
   std::vector<CodeClone> clones;
   // Other symbols at the same address: aliases, constructor variants, or
   // functions merged by identical code folding.

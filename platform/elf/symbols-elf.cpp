@@ -34,7 +34,6 @@ namespace {
 
 struct Sym {
   std::uintptr_t address;  // run-time address
-  std::size_t size;
   std::string name;        // mangled, with gcc's clone suffixes
 };
 
@@ -87,7 +86,7 @@ void ReadSymtab(const char* path, std::uintptr_t bias, ObjectSymbols* out) {
             sym[k].st_name >= strs.sh_size)
           continue;
         const char* name = names + sym[k].st_name;
-        out->syms.push_back({reloc + sym[k].st_value, sym[k].st_size,
+        out->syms.push_back({reloc + sym[k].st_value,
                              std::string(name, strnlen(name, strs.sh_size - sym[k].st_name))});
       }
     }
@@ -156,8 +155,6 @@ bool LookupCodeSymbol(const void* fn, CodeSymbol* out) {
       out->aliases.push_back(it->name);
   }
   out->symbol = found->name;
-  out->begin = fn;
-  out->size = found->size;
   out->clones.clear();
   auto it = obj->clones.find(found->name);
   if (it != obj->clones.end()) {
