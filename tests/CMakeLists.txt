@@ -4,18 +4,14 @@
 # Every code-under-test library of the suite (here, cyg/ and hardcases/) is
 # instrumented through this, so MOCKITNOW_PATCHABLE_TESTS=ON runs the whole
 # behaviour suite over patchable NOP pads instead of -pg -mfentry.
+# Extra arguments (KEEP_INLINING) are passed on.
 function(mockitnow_test_instrument target)
   if(MOCKITNOW_PATCHABLE_TESTS)
-    mockitnow_instrument(${target} PATCHABLE)
+    mockitnow_instrument(${target} PATCHABLE ${ARGN})
   else()
-    mockitnow_instrument(${target})
+    mockitnow_instrument(${target} ${ARGN})
   endif()
 endfunction()
-# Tests that are about the hook's form (what -pg -mfentry calls, and how)
-# check the other behaviour under PATCHABLE instead of being skipped.
-if(MOCKITNOW_PATCHABLE_TESTS)
-  add_compile_definitions(MOCKITNOW_PATCHABLE_TESTS=1)
-endif()
 
 # The backend comparison suite (both backends); with instrument-functions it
 # is the only one.
@@ -142,6 +138,13 @@ mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
 set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)
 mockitnow_add_gtest(test_plugin_hidden SOURCES test_plugin_hidden.cpp
                     LIBS ${CMAKE_DL_LIBS})
+# A test about the hook's form (what -pg -mfentry calls, and how) checks
+# the other behaviour under PATCHABLE instead of being skipped. Only the
+# files that read the macro get it: every other test file then compiles to
+# the same object on the PATCHABLE and the -pg legs (one compiler-cache entry).
+if(MOCKITNOW_PATCHABLE_TESTS)
+  target_compile_definitions(test_plugin_hidden PRIVATE MOCKITNOW_PATCHABLE_TESTS=1)
+endif()
 # Hide only MockItNow's symbols: hiding everything (ALL) would also hide a
 # sanitizer runtime's interposed operator new/delete.
 target_link_options(test_plugin_hidden PRIVATE "LINKER:--exclude-libs,libMockItNow.a")

@@ -26,7 +26,7 @@ target_include_directories(mockitnow_cyg_cut_shared PUBLIC ${CMAKE_CURRENT_SOURC
 mockitnow_test_instrument(mockitnow_cyg_cut_shared)
 
 mockitnow_add_gtest(test_cyg_backend
-  SOURCES test_cyg_backend.cpp
+  SOURCES test_cyg_backend.cpp test_cyg_backend_args.cpp
   LIBS mockitnow_cyg_cut mockitnow_cyg_cut_plain mockitnow_cyg_cut_shared
   LABELS "unit;cyg")
 target_include_directories(test_cyg_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
