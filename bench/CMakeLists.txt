@@ -30,23 +30,30 @@ endif()
 
 set(_src ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
+# bench_variant(<name> <mode> [KEEP_INLINING]): one build of the subject and
+# the workload. The variants that measure a hook's cost (idle, patch, mocked)
+# keep the compiler's inlining, so they differ from `plain` by the hook only;
+# *_policy are the same hooks with mockitnow_instrument()'s default inlining
+# policy, which is what BM_Workload/*_default_policy prices.
 function(bench_variant name mode)
   add_library(bench_${name} STATIC ${_src}/subject.cpp ${_src}/workload.cpp)
   target_compile_definitions(bench_${name} PRIVATE BENCH_VARIANT=${name})
   target_include_directories(bench_${name} PRIVATE ${_src})
   if(mode STREQUAL "FENTRY")
-    mockitnow_instrument(bench_${name})
+    mockitnow_instrument(bench_${name} ${ARGN})
   elseif(mode STREQUAL "PATCHABLE")
-    mockitnow_instrument(bench_${name} PATCHABLE)
+    mockitnow_instrument(bench_${name} PATCHABLE ${ARGN})
   elseif(mode STREQUAL "CYG")
     target_compile_options(bench_${name} PRIVATE -finstrument-functions)
   endif()
 endfunction()
 bench_variant(plain NONE)
-bench_variant(idle FENTRY)
-bench_variant(patch PATCHABLE)
-bench_variant(mocked FENTRY)
+bench_variant(idle FENTRY KEEP_INLINING)
+bench_variant(patch PATCHABLE KEEP_INLINING)
+bench_variant(mocked FENTRY KEEP_INLINING)
 bench_variant(cyg CYG)
+bench_variant(idle_policy FENTRY)
+bench_variant(patch_policy PATCHABLE)
 
 # 1000 instrumented functions for BM_ActiveUnmocked.
 add_library(bench_many STATIC ${_src}/many.cpp)
@@ -59,5 +66,6 @@ target_include_directories(bench_plain_helpers PRIVATE ${_src})
 add_executable(mockitnow_bench ${_src}/bench_main.cpp)
 target_include_directories(mockitnow_bench PRIVATE ${_src})
 target_link_libraries(mockitnow_bench PRIVATE
-  bench_plain bench_idle bench_patch bench_mocked bench_cyg bench_many bench_plain_helpers
+  bench_plain bench_idle bench_patch bench_mocked bench_cyg bench_idle_policy bench_patch_policy
+  bench_many bench_plain_helpers
   MockItNow::MockItNow GTest::gmock benchmark::benchmark)

@@ -32,6 +32,9 @@ TARGETS = [
 # Second ratio column: what else a figure is compared with.
 SECOND = {
     "BM_MockedReturn": ["BM_GMock", "BM_GMockNiceOnCall"],
+    # The inlining policy's price: the same hook with and without it.
+    "BM_Workload/idle_default_policy": ["BM_Workload/idle"],
+    "BM_Workload/patchable_default_policy": ["BM_Workload/patchable"],
 }
 
 ORDER = [

@@ -1,6 +1,20 @@
-# mockitnow_instrument(<target> [PATCHABLE]): build <target>'s own sources
-# with the hook MockItNow needs at the entry of every function: -pg -mfentry,
-# or -finstrument-functions when MOCKITNOW_BACKEND is instrument-functions.
+# mockitnow_instrument(<target> [PATCHABLE] [KEEP_INLINING]): build
+# <target>'s own C and C++ sources with the hook MockItNow needs at the entry
+# of every function: -pg -mfentry, or -finstrument-functions when
+# MOCKITNOW_BACKEND is instrument-functions.
+#
+# Inlining policy. A call the compiler inlined never reaches the hook, so a
+# mock of a function that was inlined into a caller in its own file would be
+# bypassed there. By default the target keeps out of line every function its
+# source did not ask to inline (gcc: -fno-inline-functions
+# -fno-inline-small-functions -fno-inline-functions-called-once; clang:
+# -finline-hint-functions, which unlike clang's -fno-inline-functions still
+# inlines member functions defined in their class: -fno-inline-functions
+# made template-heavy code 24x slower). Functions declared `inline` and member functions
+# defined in their class stay the compiler's choice. KEEP_INLINING leaves the
+# compiler's inlining as it is, for code under test whose speed is measured;
+# then keep a mocked function out of line yourself (MOCKITNOW_MOCKABLE, or
+# define it in another file than its callers).
 #
 # Default: -pg -mfentry, every function starts with `call __fentry__` (about
 # one extra call and a byte test per call while nothing is mocked).
@@ -17,18 +31,34 @@
 include_guard(GLOBAL)
 
 function(mockitnow_instrument target)
-  cmake_parse_arguments(PARSE_ARGV 1 MIN "PATCHABLE" "" "")
+  cmake_parse_arguments(PARSE_ARGV 1 MIN "PATCHABLE;KEEP_INLINING" "" "")
   if(NOT TARGET ${target})
     message(FATAL_ERROR "mockitnow_instrument: ${target} is not a target")
   endif()
   get_target_property(_type ${target} TYPE)
+  set(_flags)
+  set(_gnu_flags)
+  set(_clang_flags)
   set(_scope PRIVATE)
   if(_type STREQUAL "INTERFACE_LIBRARY")
     set(_scope INTERFACE)
   endif()
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    message(FATAL_ERROR "mockitnow_instrument: ${CMAKE_CXX_COMPILER_ID} is not supported "
-                        "(GCC or Clang with -pg -mfentry are)")
+  # Flags are chosen per language from that language's compiler, so a C-only
+  # project (no C++ compiler) and a mixed C/C++ one both get the right ones.
+  set(_ids)
+  foreach(_lang C CXX)
+    if(CMAKE_${_lang}_COMPILER_ID)
+      if(NOT CMAKE_${_lang}_COMPILER_ID MATCHES "^(GNU|Clang)$")
+        message(FATAL_ERROR "mockitnow_instrument: the ${_lang} compiler "
+                            "${CMAKE_${_lang}_COMPILER_ID} is not supported "
+                            "(GCC or Clang with -pg -mfentry are)")
+      endif()
+      list(APPEND _ids ${CMAKE_${_lang}_COMPILER_ID})
+    endif()
+  endforeach()
+  if(NOT _ids)
+    message(FATAL_ERROR "mockitnow_instrument(${target}): neither C nor C++ is enabled "
+                        "in this project (project(... C) or project(... CXX))")
   endif()
   if(NOT DEFINED MOCKITNOW_BACKEND OR MOCKITNOW_BACKEND STREQUAL "fentry")
     if(MIN_PATCHABLE)
@@ -49,30 +79,36 @@ function(mockitnow_instrument target)
       # clang: libdw finds the function by .debug_aranges, and the producer
       # string must carry -O (clang -O0 locations are wrong at the hook).
       list(APPEND _flags -g)
-      if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-        list(APPEND _flags -gdwarf-aranges -grecord-command-line)
-      endif()
+      list(APPEND _clang_flags -gdwarf-aranges -grecord-command-line)
     endif()
   else()
     message(FATAL_ERROR "mockitnow_instrument: unknown MOCKITNOW_BACKEND '${MOCKITNOW_BACKEND}'")
   endif()
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    # Identical code folding would make two functions one, so mocking one
-    # would mock both. Clones (F.constprop.N for constant arguments at -O3,
-    # F.part.N after partial inlining) are called by F's same-TU callers
-    # instead of F and would bypass its mock (MockItNow reports it if they
-    # are made anyway; docs/hazards.md).
-    list(APPEND _flags -fno-ipa-icf -fno-ipa-cp-clone -fno-partial-inlining)
+  # Identical code folding would make two functions one, so mocking one
+  # would mock both. Clones (F.constprop.N for constant arguments at -O3,
+  # F.part.N after partial inlining) are called by F's same-TU callers
+  # instead of F and would bypass its mock (MockItNow reports it if they
+  # are made anyway; docs/hazards.md).
+  list(APPEND _gnu_flags -fno-ipa-icf -fno-ipa-cp-clone -fno-partial-inlining)
+  if(NOT MIN_KEEP_INLINING)
+    list(APPEND _gnu_flags -fno-inline-functions -fno-inline-small-functions
+                           -fno-inline-functions-called-once)
+    list(APPEND _clang_flags -finline-hint-functions)
   endif()
   list(APPEND _flags -fno-lto)
-  if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+  if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND "GNU" IN_LIST _ids AND
      NOT MIN_PATCHABLE AND NOT MOCKITNOW_BACKEND STREQUAL "instrument-functions")
     # gcc: "-mfentry isn't supported for 32-bit in combination with -fpic".
-    list(APPEND _flags -fno-pie -fno-pic)
+    list(APPEND _gnu_flags -fno-pie -fno-pic)
     set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE OFF)
   endif()
-  target_compile_options(${target} ${_scope} $<$<COMPILE_LANGUAGE:C,CXX>:${_flags}>)
-  if(MIN_PATCHABLE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(${target} ${_scope}
+    $<$<COMPILE_LANGUAGE:C,CXX>:${_flags}>
+    $<$<COMPILE_LANG_AND_ID:C,GNU>:${_gnu_flags}>
+    $<$<COMPILE_LANG_AND_ID:CXX,GNU>:${_gnu_flags}>
+    $<$<COMPILE_LANG_AND_ID:C,Clang>:${_clang_flags}>
+    $<$<COMPILE_LANG_AND_ID:CXX,Clang>:${_clang_flags}>)
+  if(MIN_PATCHABLE AND "GNU" IN_LIST _ids)
     # gcc's pad records break links that drop a COMDAT copy from this target
     # (the script says why); whatever links the target gets the discard, so
     # a static library passes it on.

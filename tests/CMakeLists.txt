@@ -67,6 +67,7 @@ set(MOCKITNOW_TESTS
   multi_tu
   plugin
   nopie
+  amalgam
 )
 if(CMAKE_SIZEOF_VOID_P EQUAL 4)
   list(APPEND MOCKITNOW_TESTS i386_conventions)
@@ -83,15 +84,20 @@ else()
 endif()
 set_source_files_properties(cut/functions_tu.cpp PROPERTIES
   COMPILE_OPTIONS "${_tu_hook};-fno-lto")
-set(MOCKITNOW_CUT_functions cut/functions_static.cpp cut/functions_callers.cpp
-                            cut/functions_same_tu.cpp)
+set(MOCKITNOW_CUT_functions cut/functions_static.cpp cut/functions_callers.cpp)
+# The same-TU hazard itself: this file keeps the compiler's inlining
+# (KEEP_INLINING), so at -O2 its caller inlines the callee.
+add_library(mockitnow_cut_functions_keep_inlining STATIC cut/functions_same_tu.cpp)
+target_include_directories(mockitnow_cut_functions_keep_inlining PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_test_instrument(mockitnow_cut_functions_keep_inlining KEEP_INLINING)
 # The code under test as a shared library: its hook calls go through its
 # PLT/GOT to __fentry__, which the executable must define and export.
 add_library(mockitnow_cut_shared SHARED cut/functions_shared.cpp
                                         cut/functions_shared_callers.cpp)
 target_include_directories(mockitnow_cut_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 mockitnow_test_instrument(mockitnow_cut_shared)
-set(MOCKITNOW_LIBS_functions mockitnow_cut_shared ${CMAKE_DL_LIBS})
+set(MOCKITNOW_LIBS_functions mockitnow_cut_shared mockitnow_cut_functions_keep_inlining
+                             ${CMAKE_DL_LIBS})
 # A plugin that is only dlopen()ed, not on the executable's link line.
 # test_plugin needs no ENABLE_EXPORTS (ld exports the executable's
 # __fentry__ because libc.so defines one); test_plugin_hidden hides it with
@@ -110,6 +116,9 @@ set(MOCKITNOW_CUT_spy cut/spy.cpp cut/spy_callers.cpp)
 set(MOCKITNOW_CUT_exceptions cut/exceptions.cpp cut/exceptions_callers.cpp
                              cut/exceptions_same_tu.cpp)
 set(MOCKITNOW_CUT_threads cut/threads.cpp cut/threads_callers.cpp)
+# One-file library, C++ and C: helpers and their callers in the same file,
+# under mockitnow_instrument()'s default inlining policy.
+set(MOCKITNOW_CUT_amalgam cut/amalgam.cpp cut/amalgam_c.c)
 set(MOCKITNOW_SRCS_multi_tu test_multi_tu_b.cpp)
 set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
 

@@ -151,8 +151,11 @@ TEST(FunctionsSameTu, DirectCallOfASameTuCalleeIsMocked) {
 }
 
 TEST(FunctionsSameTu, SameTuCallerBypassesTheMockWhenOptimised) {
-  // Documented: at -O2 a callee defined in its caller's TU is inlined, and
-  // the inlined copy never reaches the hook. At -O0 the call is real.
+  // Documented: with mockitnow_instrument(... KEEP_INLINING) (how
+  // cut/functions_same_tu.cpp is built) a callee defined in its caller's TU
+  // is inlined at -O2, and the inlined copy never reaches the hook. At -O0
+  // the call is real. (The default policy keeps such callees out of line:
+  // test_amalgam.cpp.)
   MockItNow::Mocker mocker;
   REGISTER(SameTu::Constant).DefaultReturn(7);
   RECORD {}

@@ -1,5 +1,5 @@
 // Declarations shared by the benchmark sources. Every variant of the
-// subject and the workload has its own name, so the five copies link into
+// subject and the workload has its own name, so the seven copies link into
 // one executable.
 #ifndef MOCKITNOW_BENCH_H_
 #define MOCKITNOW_BENCH_H_
@@ -16,6 +16,8 @@ BENCH_DECLARE_VARIANT(idle)
 BENCH_DECLARE_VARIANT(patch)
 BENCH_DECLARE_VARIANT(mocked)
 BENCH_DECLARE_VARIANT(cyg)
+BENCH_DECLARE_VARIANT(idle_policy)
+BENCH_DECLARE_VARIANT(patch_policy)
 
 // 1000 distinct instrumented functions (many.cpp).
 constexpr int kManyCount = 1000;

@@ -216,7 +216,7 @@ void BM_Virtual(benchmark::State& state) {
 }
 BENCHMARK(BM_Virtual);
 
-// ---- an abstraction-heavy workload, four builds of the same source ----------------
+// ---- an abstraction-heavy workload, six builds of the same source ----------------
 
 void BM_Workload(benchmark::State& state, double (*run)(const double*, std::size_t)) {
   std::vector<double> data(1000);
@@ -232,6 +232,10 @@ BENCHMARK_CAPTURE(BM_Workload, plain, &Workload_plain);
 BENCHMARK_CAPTURE(BM_Workload, idle, &Workload_idle);
 BENCHMARK_CAPTURE(BM_Workload, patchable, &Workload_patch);
 BENCHMARK_CAPTURE(BM_Workload, cyg, &Workload_cyg);
+// The same hooks with mockitnow_instrument()'s default inlining policy
+// (functions not declared inline stay out of line): its price on this code.
+BENCHMARK_CAPTURE(BM_Workload, idle_default_policy, &Workload_idle_policy);
+BENCHMARK_CAPTURE(BM_Workload, patchable_default_policy, &Workload_patch_policy);
 
 }  // namespace
 

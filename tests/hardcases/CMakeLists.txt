@@ -71,7 +71,9 @@ add_library(hc_cut_hazards STATIC cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_i
                                   cut/hz_icf_on.cpp cut/hz_clones_on.cpp)
 target_include_directories(hc_cut_hazards PUBLIC ${_hc_dir} ${_hc_dir}/..)
 target_link_libraries(hc_cut_hazards PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
-mockitnow_test_instrument(hc_cut_hazards)
+# The hazards are the compiler's own choices: keep its inlining (the
+# default policy would hide same-TU inlining and gcc's partial inlining).
+mockitnow_test_instrument(hc_cut_hazards KEEP_INLINING)
 set_source_files_properties(cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
   PROPERTIES COMPILE_OPTIONS "-O2")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
