@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <mutex>
 #include <sstream>
 
@@ -64,6 +65,38 @@ class StderrReporter : public Reporter {
 
 StderrReporter g_stderr_reporter;
 std::atomic<Reporter*> g_reporter{nullptr};
+
+// Without a test harness nothing catches a UsageError (REGISTER of a function
+// that is not instrumented, a second Mocker, ...), and the process would end
+// in std::terminate with exit status 134. The promise is a message and exit
+// status 1: when the error reaches terminate and no harness reporter is
+// installed, print it and exit 1. Everything else goes to the handler that
+// was there before.
+std::terminate_handler g_previous_terminate = nullptr;
+
+[[noreturn]] void TerminateOnUsageError() {
+  if (std::exception_ptr e = std::current_exception()) {
+    try {
+      std::rethrow_exception(e);
+    } catch (const UsageError& error) {
+      if (g_reporter.load() == nullptr) {
+        std::fprintf(stderr,
+                     "%s\nMockItNow: usage error with no test harness to report it; "
+                     "exiting with status 1\n",
+                     error.what());
+        std::fflush(nullptr);
+        std::_Exit(1);
+      }
+    } catch (...) {
+    }
+  }
+  if (g_previous_terminate) g_previous_terminate();
+  std::abort();
+}
+
+struct InstallTerminateHandler {
+  InstallTerminateHandler() { g_previous_terminate = std::set_terminate(&TerminateOnUsageError); }
+} g_install_terminate_handler;
 
 }  // namespace
 

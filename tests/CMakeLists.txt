@@ -175,6 +175,20 @@ set_tests_properties(no_harness.fails_the_process PROPERTIES
   PASS_REGULAR_EXPRESSION "Missing call to Basics::Add\\(int, int\\).*exiting with status 1")
 add_test(NAME no_harness.exit_status_is_nonzero COMMAND no_harness)
 set_tests_properties(no_harness.exit_status_is_nonzero PROPERTIES LABELS unit WILL_FAIL ON)
+# A usage error (registering a function that is not instrumented) with no
+# harness: the message and exit status 1, not std::terminate (status 134).
+add_executable(no_harness_usage no_harness_usage.cpp)
+target_link_libraries(no_harness_usage PRIVATE mockitnow_cut_plain MockItNow::MockItNow)
+add_test(NAME no_harness.usage_error_is_reported COMMAND no_harness_usage)
+set_tests_properties(no_harness.usage_error_is_reported PROPERTIES
+  LABELS unit
+  PASS_REGULAR_EXPRESSION "cannot mock NotInstrumented\\(int\\).*has no hook call.*exiting with status 1")
+# The exit status itself, exactly 1 (a cmake -P wrapper, so an abort fails).
+add_test(NAME no_harness.usage_error_exits_1
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:no_harness_usage>
+          "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DEXPECTED=1
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExitStatus.cmake)
+set_tests_properties(no_harness.usage_error_exits_1 PROPERTIES LABELS unit)
 
 # Issue 4: the hard cases (label `hardcases`), in their own directory.
 add_subdirectory(hardcases)
