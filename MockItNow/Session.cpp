@@ -145,6 +145,36 @@ std::size_t Hash(const void* p, std::size_t mask) {
 
 std::string Loc(const SourceLoc& l) { return l.file + ":" + std::to_string(l.line); }
 
+// Where a function without a hook lives, when that is another module than
+// the one MockItNow is linked into: getenv is in libc.so.6, which is no code
+// under test, and "compile it with -pg -mfentry" is then the wrong advice.
+// Empty when the function is in this module (the usual advice fits); for a
+// system library it replaces that advice (*replaces = true).
+std::string ForeignModuleHint(const void* code, bool* replaces) {
+  *replaces = false;
+  Dl_info self{}, where{};
+  if (!code || !dladdr(reinterpret_cast<const void*>(&KindName), &self) ||
+      !dladdr(code, &where) || !where.dli_fname || where.dli_fbase == self.dli_fbase) {
+    return "";
+  }
+  std::string path = where.dli_fname;
+  std::string base = path.substr(path.find_last_of('/') + 1);
+  static const char* const kSystem[] = {"libc.so", "libm.so", "libstdc++.so", "libgcc_s.so",
+                                        "libpthread.so", "libdl.so", "librt.so", "ld-linux"};
+  bool system = false;
+  for (const char* prefix : kSystem) system = system || base.rfind(prefix, 0) == 0;
+  if (system) {
+    *replaces = true;
+    return "it is defined in " + base + " (" + path +
+           "), a system library, which is not code under test and has no hook: mock the "
+           "function of your own code that calls it instead";
+  }
+  return "; it is defined in " + base + " (" + path +
+         "), another module, which was not built with the hook: build that library "
+         "with mockitnow_instrument(), or, if it is not your code under test, mock the "
+         "function of your own code that calls it instead";
+}
+
 // "hz::IcfA" and "&IcfA" name the same function as far as we can tell from
 // the text; "hz::IcfA" and "hz::IcfB" do not.
 std::string UnqualifiedName(const std::string& text) {
@@ -416,8 +446,10 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   }
   EntryInfo info = DecodeEntry(fn);
   if (!info.site) {
+    bool replaces = false;
+    const std::string hint = ForeignModuleHint(info.entry ? info.entry : fn, &replaces);
     throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
-                     std::to_string(line) + "): " + info.error);
+                     std::to_string(line) + "): " + (replaces ? hint : info.error + hint));
   }
   std::string refused = RefuseSignature(sig);
   if (!refused.empty()) {

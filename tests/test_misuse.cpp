@@ -1,4 +1,5 @@
 // Misuse gets a clear error, never a crash or a silently wrong mock.
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -21,6 +22,23 @@ TEST(Misuse, RegisteringAFunctionWithoutInstrumentationIsAClearError) {
   EXPECT_TRUE(Contains(msg, "mockitnow_instrument")) << msg;
   // ... and the function still runs for real.
   EXPECT_EQ(NotInstrumented(1), 1001);
+}
+
+TEST(Misuse, RegisteringALibcFunctionNamesItsLibrary) {
+  // getenv has no hook because libc.so.6 is not code under test: the error
+  // says where it lives and what to do instead, not "compile it with -pg".
+  MockItNow::Mocker mocker;
+  std::string msg = UsageMessage([] { REGISTER(getenv); });
+  EXPECT_TRUE(Contains(msg, "cannot mock getenv")) << msg;
+  EXPECT_TRUE(Contains(msg, "it is defined in libc.so.6")) << msg;
+  EXPECT_TRUE(Contains(msg, "a system library, which is not code under test")) << msg;
+  EXPECT_TRUE(Contains(msg, "mock the function of your own code that calls it")) << msg;
+}
+
+TEST(Misuse, AFunctionOfTheTestsOwnModuleGetsNoForeignModuleHint) {
+  MockItNow::Mocker mocker;
+  std::string msg = UsageMessage([] { REGISTER(NotInstrumented); });
+  EXPECT_FALSE(Contains(msg, "it is defined in")) << msg;
 }
 
 TEST(Misuse, RegisterWithoutAMocker) {
