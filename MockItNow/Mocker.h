@@ -187,7 +187,7 @@ class Registered {
 
 // Calls the original and keeps every call's arguments.
 //
-//   auto spy = mocker.Spy(&Audit::Write, "Audit::Write");
+//   auto spy = mocker.MakeSpy(&Audit::Write, "Audit::Write");
 //   RunCheckout();
 //   ASSERT_EQ(spy.CallCount(), 1u);
 //   EXPECT_EQ(spy.Arg<0>(0), "checkout");
@@ -432,11 +432,14 @@ template <class T>
 class OutArg {
  public:
   explicit OutArg(T v) : value_(std::move(v)) {}
-  template <class U, class = std::enable_if_t<std::is_constructible_v<U, const T&>>>
+  // An incomplete U is let through so that Make() can say why it fails.
+  template <class U, class = std::enable_if_t<std::disjunction_v<
+                         std::negation<IsComplete<U>>, std::is_constructible<U, const T&>>>>
   operator U*() const {
     return Make<U>();
   }
-  template <class U, class = std::enable_if_t<std::is_constructible_v<U, const T&>>>
+  template <class U, class = std::enable_if_t<std::disjunction_v<
+                         std::negation<IsComplete<U>>, std::is_constructible<U, const T&>>>>
   operator U&() const {
     return *Make<U>();
   }
@@ -444,11 +447,19 @@ class OutArg {
  private:
   template <class U>
   U* Make() const {
-    Session& s = RequireSession("MockItNow::Out()", __FILE__, __LINE__);
-    auto slot = std::make_unique<OutSlot<U>>(U(value_));
-    U* p = slot->get();
-    s.AddOutSlot(std::move(slot));
-    return p;
+    static_assert(IsComplete<U>::value,
+                  "MockItNow: Out() cannot write a value through a pointer or reference "
+                  "to an incomplete type (an opaque handle); a T** parameter can "
+                  "receive a T*: Out(handle)");
+    if constexpr (IsComplete<U>::value) {
+      Session& s = RequireSession("MockItNow::Out()", __FILE__, __LINE__);
+      auto slot = std::make_unique<OutSlot<U>>(U(value_));
+      U* p = slot->get();
+      s.AddOutSlot(std::move(slot));
+      return p;
+    } else {
+      return nullptr;
+    }
   }
   T value_;
 };

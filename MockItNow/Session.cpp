@@ -242,6 +242,10 @@ std::string PrintPointer(const void* p) {
   return buf;
 }
 
+std::string PrettyTypeName(const std::type_info& type) {
+  return Prettify(Demangle(type.name()));
+}
+
 // ---------------------------------------------------------------------------
 // Expectations
 

@@ -52,7 +52,7 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4)
 endif()
 
 # One executable per component. Extra code under test for a component goes
-# in cut/<component>*.cpp and is listed in MOCKITNOW_CUT_<component> (an
+# in cut/<component>*.cpp (or .c) and is listed in MOCKITNOW_CUT_<component> (an
 # instrumented static library of its own); extra test sources in
 # MOCKITNOW_SRCS_<component>; extra libraries in MOCKITNOW_LIBS_<component>.
 set(MOCKITNOW_TESTS
@@ -71,6 +71,7 @@ set(MOCKITNOW_TESTS
   multi_tu
   plugin
   nopie
+  opaque
 )
 if(CMAKE_SIZEOF_VOID_P EQUAL 4)
   list(APPEND MOCKITNOW_TESTS i386_conventions)
@@ -106,6 +107,8 @@ set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
 # The shared library again, from a non-PIE executable (see test_nopie.cpp).
 set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)
 
+# A C library with an opaque handle (C callers and C++ callers).
+set(MOCKITNOW_CUT_opaque cut/opaque.c cut/opaque_c_callers.c cut/opaque_callers.cpp)
 set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
 set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
 set(MOCKITNOW_CUT_params cut/params.cpp cut/params_callers.cpp)

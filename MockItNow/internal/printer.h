@@ -15,6 +15,7 @@
 #include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <typeinfo>
 #include <utility>
 
 namespace MockItNow {
@@ -30,6 +31,29 @@ struct HasOstream<T, std::void_t<decltype(std::declval<std::ostream&>()
 std::string PrintBytes(const void* p, std::size_t n);
 std::string PrintCString(const char* s);
 std::string PrintPointer(const void* p);
+// The readable name of a type ("Db*"). For an incomplete class, TypeName
+// asks for typeid of a pointer to it, which is valid where typeid of the
+// class itself is not.
+std::string PrettyTypeName(const std::type_info& type);
+
+// Whether T's definition is visible here (opaque handles are not).
+template <class T, class = void>
+struct IsComplete : std::false_type {};
+template <class T>
+struct IsComplete<T, std::void_t<decltype(sizeof(T))>> : std::true_type {};
+
+// The name of T (references dropped, as typeid does), complete or not.
+template <class T>
+std::string TypeName() {
+  using U = std::remove_reference_t<T>;
+  if constexpr (IsComplete<U>::value || !(std::is_class_v<U> || std::is_union_v<U>)) {
+    return PrettyTypeName(typeid(U));
+  } else {
+    std::string s = PrettyTypeName(typeid(U*));
+    if (!s.empty() && s.back() == '*') s.pop_back();
+    return s;
+  }
+}
 
 template <class T>
 std::string PrintValue(const T& v);
@@ -37,7 +61,10 @@ std::string PrintValue(const T& v);
 template <class T>
 struct Printer {
   static std::string Print(const T& v) {
-    if constexpr (std::is_same_v<T, bool>) {
+    if constexpr (!IsComplete<T>::value) {
+      // A reference to an opaque handle: only its address can be shown.
+      return TypeName<T>() + " at " + PrintPointer(std::addressof(v));
+    } else if constexpr (std::is_same_v<T, bool>) {
       return v ? "true" : "false";
     } else if constexpr (std::is_same_v<T, char> ||
                          std::is_same_v<T, signed char> ||
@@ -57,8 +84,9 @@ struct Printer {
         return PrintCString(v);
       else if constexpr (std::is_function_v<P>)
         return PrintPointer(reinterpret_cast<const void*>(v));
-      else
-        return PrintPointer(static_cast<const void*>(v));
+      else  // the type tells an opaque handle from another pointer
+        return PrintPointer(static_cast<const void*>(v)) + " (" +
+               PrettyTypeName(typeid(T)) + ")";
     } else if constexpr (std::is_same_v<T, std::string> ||
                          std::is_same_v<T, std::string_view>) {
       std::string s = "\"";

@@ -55,11 +55,23 @@ namespace internal {
 template <class T>
 using Decay = std::remove_cv_t<std::remove_reference_t<T>>;
 
+// Opaque handles (`struct Db;`, defined only inside a C library) are used
+// through pointers and references alone, so every trait that needs the
+// complete type is asked behind IsComplete (printer.h), lazily:
+// std::conjunction instantiates no further than the first false. A signature
+// is only mocked the same way everywhere if its pointees are complete in
+// every test TU that mocks it or in none of them.
+
 template <class D>
-constexpr bool kStorable = std::is_object_v<D> && !std::is_abstract_v<D> &&
-                           !std::is_array_v<D> &&
-                           (std::is_copy_constructible_v<D> ||
-                            std::is_move_constructible_v<D>);
+constexpr bool kStorable =
+    std::conjunction_v<std::is_object<D>, IsComplete<D>,
+                       std::negation<std::is_abstract<D>>,
+                       std::negation<std::is_array<D>>,
+                       std::disjunction<std::is_copy_constructible<D>,
+                                        std::is_move_constructible<D>>>;
+template <class D>
+constexpr bool kCopyable =
+    std::conjunction_v<IsComplete<D>, std::is_copy_constructible<D>>;
 
 template <class D>
 using Storage = std::conditional_t<kStorable<D>, std::optional<D>, std::monostate>;
@@ -480,7 +492,13 @@ class TypedExpectation : public ExpectationBase {
     if (!CheckIndex(index, "MatchArg")) return;
     ForIndex<kArity>(index, [&](auto I) {
       using D = Decay<Param<I>>;
-      if (*pred.type != typeid(D)) {
+      if constexpr (!IsComplete<D>::value) {
+        Usage("MatchArg(" + std::to_string(index) + "): argument " +
+              std::to_string(index) + " of " + reg_->name + " refers to " +
+              TypeName<D>() + ", an incomplete type: match it with "
+              "MOCKITNOW_EXPECT_CALL(...).With(MockItNow::Matches(predicate))");
+        return;
+      } else if (*pred.type != typeid(D)) {
         Usage("MatchArg(" + std::to_string(index) + "): the predicate takes " +
               Prettify(Demangle(pred.type->name())) + " but argument " +
               std::to_string(index) + " of " + reg_->name + " is " +
@@ -496,7 +514,13 @@ class TypedExpectation : public ExpectationBase {
     if (!CheckIndex(index, "SetOut")) return;
     ForIndex<kArity>(index, [&](auto I) {
       using T = Param<I>;
-      if constexpr (kOutPointer<T> || kOutReference<T>) {
+      if constexpr ((kOutPointer<T> || kOutReference<T>) &&
+                    !IsComplete<OutPointee<T>>::value) {
+        Usage("SetOut(" + std::to_string(index) + "): argument " + std::to_string(index) +
+              " of " + reg_->name + " points to " + TypeName<OutPointee<T>>() +
+              ", an incomplete type: no value of it can be written (a pointer to "
+              "pointer, " + TypeName<OutPointee<T>>() + "**, can receive a pointer)");
+      } else if constexpr (kOutPointer<T> || kOutReference<T>) {
         using V = std::remove_cv_t<OutPointee<T>>;
         if constexpr (std::is_copy_constructible_v<V> && std::is_copy_assignable_v<V>) {
           if (auto* p = std::any_cast<V>(&value)) {
@@ -524,7 +548,7 @@ class TypedExpectation : public ExpectationBase {
       } else {
         Usage("SetOut(" + std::to_string(index) + "): argument " +
               std::to_string(index) + " of " + reg_->name + " has type " +
-              Prettify(Demangle(typeid(T).name())) +
+              TypeName<T>() +
               ", not a pointer or reference to non-const: nothing can be written "
               "through it");
       }
@@ -556,7 +580,7 @@ class TypedExpectation : public ExpectationBase {
       }
       Usage("Return(): the value has type " + Prettify(Demangle(value.type().name())) +
             " but " + reg_->name + " returns " +
-            Prettify(Demangle(typeid(R).name())));
+            TypeName<R>());
     }
   }
   const std::type_info& ReturnType() const override { return typeid(TypeTag<R>); }
@@ -659,7 +683,7 @@ class TypedExpectation : public ExpectationBase {
       return R{};
     } else {
       std::string msg = "MockItNow: no return value is set for " + reg->name +
-                        ", which returns " + Prettify(Demangle(typeid(R).name())) +
+                        ", which returns " + TypeName<R>() +
                         " (a reference or a type without a default constructor): "
                         "use EXPECT_RETURN(call, value) or Return(value)";
       reg->session->ReportUsage(msg, reg->loc.file.c_str(), reg->loc.line);
@@ -677,7 +701,7 @@ class TypedExpectation : public ExpectationBase {
       return R{};
     } else {
       throw RecordAbort("MockItNow: " + reg->name + " returns " +
-                        Prettify(Demangle(typeid(R).name())) +
+                        TypeName<R>() +
                         ", which a RECORD call cannot make up: record it with "
                         "EXPECT_RETURN(call, value)");
     }
@@ -727,7 +751,10 @@ class TypedExpectation : public ExpectationBase {
     static_assert(kOutPointer<T> || kOutReference<T>,
                   "MockItNow: SetArg<I>: argument I is not a pointer or reference "
                   "to non-const");
-    if constexpr (kOutPointer<T> || kOutReference<T>) {
+    static_assert(!(kOutPointer<T> || kOutReference<T>) || IsComplete<OutPointee<T>>::value,
+                  "MockItNow: SetArg<I>: argument I points to an incomplete type, so "
+                  "no value of it can be written (a T** parameter can receive a T*)");
+    if constexpr ((kOutPointer<T> || kOutReference<T>) && IsComplete<OutPointee<T>>::value) {
       std::get<I + kSelf>(matchers_).SetAny();  // an out-argument is not matched
       Registration* reg = reg_;
       std::size_t index = I;
@@ -832,9 +859,9 @@ class TypedExpectation : public ExpectationBase {
       }
     }
     using D = Decay<T>;
-    if constexpr (std::is_copy_constructible_v<D>) {
+    if constexpr (kCopyable<D>) {
       std::get<I + kSelf>(matchers_).SetValue(static_cast<const D&>(arg));
-    } else if constexpr (!std::is_lvalue_reference_v<T>) {
+    } else if constexpr (!std::is_lvalue_reference_v<T> && kStorable<D>) {
       std::get<I + kSelf>(matchers_).SetValue(std::move(arg));
     }
   }
@@ -845,7 +872,7 @@ class TypedExpectation : public ExpectationBase {
   template <class T, class A>
   static Storage<Decay<T>> CopyIfPossible(A& a) {
     using D = Decay<T>;
-    if constexpr (kStorable<D> && std::is_copy_constructible_v<D>) {
+    if constexpr (kStorable<D> && kCopyable<D>) {
       return Storage<D>(std::in_place, a);
     } else {
       return Storage<D>{};
