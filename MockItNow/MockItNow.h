@@ -131,6 +131,18 @@
   ::MockItNow::internal::CurrentMocker("SPY(" #fn ")", __FILE__, __LINE__)       \
       .MakeSpy(&fn, #fn, __FILE__, __LINE__)
 
+// The same for one overload (the signature as in REGISTER_OVERLOAD):
+//   MOCKITNOW_EXPECT_CALL_OVERLOAD(int(const std::string&), Parse).Return(7);
+//   auto spy = MOCKITNOW_SPY_OVERLOAD(void(int) const, Audit::Write);
+#define MOCKITNOW_EXPECT_CALL_OVERLOAD(signature, fn)                           \
+  ::MockItNow::internal::CurrentMocker("EXPECT_CALL_OVERLOAD(" #fn ")",         \
+                                       __FILE__, __LINE__)                      \
+      .Expect(::MockItNow::Overload<signature>(&fn), #fn, __FILE__, __LINE__)
+#define MOCKITNOW_SPY_OVERLOAD(signature, fn)                                   \
+  ::MockItNow::internal::CurrentMocker("SPY_OVERLOAD(" #fn ")", __FILE__,       \
+                                       __LINE__)                                \
+      .MakeSpy(::MockItNow::Overload<signature>(&fn), #fn, __FILE__, __LINE__)
+
 // The EXPECT_THROW that serves MockItNow and Google Test (see the top).
 #define MOCKITNOW_TYPE_OR_VALUE_(x) \
   ((x) + ::MockItNow::internal::TypeOrValue<__typeof__(x)>{})
@@ -164,6 +176,7 @@ CallHandle LastCall(const char* file, int line);
 #define EXPECT_CALL_THROUGH(call) MOCKITNOW_EXPECT_CALL_THROUGH(call)
 #define LAST_CALL() MOCKITNOW_LAST_CALL()
 #define SPY(fn) MOCKITNOW_SPY(fn)
+#define SPY_OVERLOAD(signature, fn) MOCKITNOW_SPY_OVERLOAD(signature, fn)
 #ifdef EXPECT_THROW
 #undef EXPECT_THROW  // Google Test's; the replacement keeps its meaning
 #endif

@@ -23,10 +23,51 @@ namespace MockItNow {
 
 using internal::TypeTag;
 
-// Selects one overload by signature.
+namespace internal {
+template <class T>
+struct Identity {
+  using type = T;
+};
+template <class F>
+struct MemberClass {};
+template <class Sig, class C>
+struct MemberClass<Sig C::*> {
+  using type = C;
+};
+// Whether F, one function, is what Overload<Sig> asks for (up to the
+// conversions that overload selection itself allows, such as dropping
+// noexcept).
+template <class Sig, class F, class = void>
+struct FitsOverload : std::is_convertible<F, Sig*> {};
+template <class Sig, class F>
+struct FitsOverload<Sig, F, std::enable_if_t<std::is_member_function_pointer_v<Sig>>>
+    : std::is_convertible<F, Sig> {};
+template <class Sig, class F>
+struct FitsOverload<Sig, F,
+                    std::enable_if_t<!std::is_member_function_pointer_v<Sig> &&
+                                     std::is_member_function_pointer_v<F>>>
+    : std::is_convertible<F, Sig MemberClass<F>::type::*> {};
+template <class>
+constexpr bool kNever = false;
+template <class Sig>
+struct NoSuchOverload {
+  static_assert(kNever<Sig>,
+                "MockItNow: the function has no overload with the signature asked "
+                "for (the Sig of NoSuchOverload<Sig> in this error); write it as "
+                "declared, e.g. int(int) const or int(int) noexcept");
+};
+}  // namespace internal
+
+// Selects one overload by signature: a function type (members: with their
+// const, ref and noexcept qualifiers), or a member-function-pointer type.
 //
-//   REGISTER_OVERLOAD(int(int), Parse);             // free function
+//   REGISTER_OVERLOAD(int(int), Parse);             // free or static function
 //   REGISTER_OVERLOAD(bool(int) const, Stock::Has); // member function
+//   REGISTER_OVERLOAD(int (Codec::*)(int), Codec::Put);  // any member set
+//
+// The class must be written in the signature when a member's overload set
+// also holds a member template: the language deduces no class from a set
+// with a template in it, and only a complete target type resolves it.
 template <class Sig>
 Sig* Overload(Sig* fn) {
   return fn;
@@ -34,6 +75,17 @@ Sig* Overload(Sig* fn) {
 template <class Sig, class C>
 Sig C::*Overload(Sig C::*fn) {
   return fn;
+}
+template <class MemberPtr,
+          class = std::enable_if_t<std::is_member_function_pointer_v<MemberPtr>>>
+MemberPtr Overload(typename internal::Identity<MemberPtr>::type fn) {
+  return fn;
+}
+// One function (not a set) of another signature: say so in words.
+template <class Sig, class F,
+          class = std::enable_if_t<!internal::FitsOverload<Sig, F>::value>>
+internal::NoSuchOverload<Sig> Overload(F) {
+  return {};
 }
 
 // Settings on one expectation, whatever its signature (what RECORD returns).

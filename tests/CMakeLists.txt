@@ -72,6 +72,7 @@ set(MOCKITNOW_TESTS
   plugin
   nopie
   opaque
+  overloads
 )
 if(CMAKE_SIZEOF_VOID_P EQUAL 4)
   list(APPEND MOCKITNOW_TESTS i386_conventions)
@@ -109,6 +110,7 @@ set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)
 
 # A C library with an opaque handle (C callers and C++ callers).
 set(MOCKITNOW_CUT_opaque cut/opaque.c cut/opaque_c_callers.c cut/opaque_callers.cpp)
+set(MOCKITNOW_CUT_overloads cut/overloads.cpp cut/overloads_callers.cpp)
 set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
 set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
 set(MOCKITNOW_CUT_params cut/params.cpp cut/params_callers.cpp)
