@@ -171,3 +171,28 @@ set_tests_properties(no_harness.exit_status_is_nonzero PROPERTIES LABELS unit WI
 
 # Issue 4: the hard cases (label `hardcases`), in their own directory.
 add_subdirectory(hardcases)
+
+# Issue 17: the refusals are static_asserts in words, and the first error.
+set(_cf_cases
+  "0|"
+  "1|SetArg<I>: argument I points to an incomplete type"
+  "2|Out() cannot write a value through a pointer or reference to an incomplete type"
+  "3|has no overload with the signature asked for"
+  "4|has no overload with the signature asked for")
+set(_cf_names control_compiles setarg_through_opaque_pointer out_through_opaque_pointer
+              overload_of_another_signature overload_noexcept_not_declared)
+foreach(_cf IN LISTS _cf_cases)
+  list(POP_FRONT _cf_names _cf_name)
+  string(REPLACE "|" ";" _cf "${_cf}")
+  list(GET _cf 0 _cf_case)
+  list(GET _cf 1 _cf_msg)
+  set(_cf_msg_arg)
+  if(_cf_msg)
+    set(_cf_msg_arg "-DMESSAGE=${_cf_msg}")
+  endif()
+  add_test(NAME compile_fail.${_cf_name}
+    COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/refusals.cpp -DCASE=${_cf_case}
+            ${_cf_msg_arg} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/first_error.cmake)
+  set_tests_properties(compile_fail.${_cf_name} PROPERTIES LABELS unit)
+endforeach()
