@@ -172,9 +172,10 @@ class TypedCallHandle : public CallHandle {
     if constexpr (!std::is_void_v<R>) {
       if (!e_) return *this;
       if (e_->ReturnType() != typeid(TypeTag<R>)) {
-        // Only copyable values fit in std::any; arrays (string literals) decay.
+        // Only copyable values fit in std::any; arrays (string literals) decay;
+        // an incomplete type (an opaque handle) is neither.
         using D = std::decay_t<V>;
-        if constexpr (std::is_copy_constructible_v<D>)
+        if constexpr (internal::kCopyable<D>)
           e_->SetReturnErased(std::any(D(std::forward<V>(value))));
         else
           e_->SetReturnErased(std::any());

@@ -142,6 +142,32 @@ TEST(Opaque, ReferenceToTheIncompleteType) {
   EXPECT_EQ(OpqCpp::IdRef(*kFake), 3);  // never read: only its address exists
 }
 
+TEST(Opaque, ReturnsAReferenceToTheIncompleteType) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(OpqCpp::Deref).With(kOther).Return(*kFake);
+  EXPECT_EQ(&OpqCpp::Deref(kOther), kFake);
+}
+
+TEST(Opaque, AnArrayOfHandlesIsSeenThroughItsFirstElement) {
+  Real a(2), b(3);
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(opq_sum)
+      .With(MockItNow::Matches([&](OpqHandle* const* hs) { return hs[0] == a.h && hs[1] == b.h; },
+                               "{a, b}"),
+            2)
+      .Return(-5);
+  EXPECT_EQ(opq_c_sum2(a.h, b.h), -5);
+}
+
+TEST(Opaque, SpyOfAnArrayOfHandlesRunsTheLibrary) {
+  Real a(2), b(3);
+  MockItNow::Mocker mocker;
+  auto spy = SPY(opq_sum);
+  EXPECT_EQ(opq_c_sum2(a.h, b.h), 5);
+  ASSERT_EQ(spy.CallCount(), 1u);
+  EXPECT_EQ(spy.Arg<1>(0), 2);
+}
+
 TEST(Opaque, ReferenceArgumentsPrintTheirAddressAndType) {
   EXPECT_TRUE(Contains(MockItNow::internal::PrintValue(*kFake), "OpqHandle at 0x"))
       << MockItNow::internal::PrintValue(*kFake);

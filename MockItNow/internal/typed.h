@@ -559,7 +559,7 @@ class TypedExpectation : public ExpectationBase {
       Usage("Return(): " + reg_->name + " returns void");
     } else {
       using S = Decay<R>;
-      if constexpr (std::is_copy_constructible_v<S>) {
+      if constexpr (kCopyable<S>) {
         if (auto* p = std::any_cast<S>(&value)) {
           SetReturnCopy(*p);
           return;
@@ -1126,9 +1126,17 @@ SignatureInfo MakeSignatureInfo() {
   info.arity = Tr::kArity;
   info.pretty_params = &PrettyParams<F>;
   using R = typename Tr::Ret;
-  info.ret_type = &typeid(R);
+  using Referred = std::remove_reference_t<R>;
+  // typeid of a reference to an incomplete type is ill-formed; a pointer's is not.
+  info.ret_type = &typeid(std::conditional_t<
+                          std::is_reference_v<R> && !IsComplete<Referred>::value,
+                          Referred*, R>);
   if constexpr (std::is_void_v<R>) {
     info.ret_size = 0;
+    info.ret_is_class = false;
+    info.ret_trivially_copyable = true;
+  } else if constexpr (std::is_reference_v<R>) {
+    info.ret_size = sizeof(void*);  // an address, whatever it refers to
     info.ret_is_class = false;
     info.ret_trivially_copyable = true;
   } else {

@@ -26,3 +26,9 @@ int opq_create(int id, OpqHandle** out) {
 }
 
 void opq_close(OpqHandle* h) { free(h); }
+
+int opq_sum(OpqHandle* const hs[], int n) {
+  int i, sum = 0;
+  for (i = 0; i < n; ++i) sum += hs[i]->id;
+  return sum;
+}

@@ -15,6 +15,13 @@ int opq_c_open_use(int id, int n) {
   return r;
 }
 
+int opq_c_sum2(OpqHandle* a, OpqHandle* b) {
+  OpqHandle* hs[2];
+  hs[0] = a;
+  hs[1] = b;
+  return opq_sum(hs, 2);
+}
+
 int opq_c_create_id(int id) {
   int r;
   OpqHandle* h = NULL;

@@ -10,4 +10,5 @@ OpqHandle* Create(int id) {
   return opq_create(id, &h) == 0 ? h : nullptr;
 }
 int IdRef(const OpqHandle& h) { return opq_id(&h); }
+OpqHandle& Deref(OpqHandle* h) { return *h; }
 }  // namespace OpqCpp
