@@ -481,18 +481,22 @@ class OutSlot : public OutSlotBase {
   U value_;
 };
 
+template <class U>
+using IsOpaque = std::conjunction<std::disjunction<std::is_class<U>, std::is_union<U>>,
+                                  std::negation<IsComplete<U>>>;
+
 template <class T>
 class OutArg {
  public:
   explicit OutArg(T v) : value_(std::move(v)) {}
-  // An incomplete U is let through so that Make() can say why it fails.
+  // An incomplete class U is let through so that Make() can say why it fails.
   template <class U, class = std::enable_if_t<std::disjunction_v<
-                         std::negation<IsComplete<U>>, std::is_constructible<U, const T&>>>>
+                         IsOpaque<U>, std::is_constructible<U, const T&>>>>
   operator U*() const {
     return Make<U>();
   }
   template <class U, class = std::enable_if_t<std::disjunction_v<
-                         std::negation<IsComplete<U>>, std::is_constructible<U, const T&>>>>
+                         IsOpaque<U>, std::is_constructible<U, const T&>>>>
   operator U&() const {
     return *Make<U>();
   }

@@ -861,7 +861,7 @@ class TypedExpectation : public ExpectationBase {
     using D = Decay<T>;
     if constexpr (kCopyable<D>) {
       std::get<I + kSelf>(matchers_).SetValue(static_cast<const D&>(arg));
-    } else if constexpr (!std::is_lvalue_reference_v<T> && kStorable<D>) {
+    } else if constexpr (!std::is_lvalue_reference_v<T>) {
       std::get<I + kSelf>(matchers_).SetValue(std::move(arg));
     }
   }
