@@ -23,10 +23,51 @@ namespace MockItNow {
 
 using internal::TypeTag;
 
-// Selects one overload by signature.
+namespace internal {
+template <class T>
+struct Identity {
+  using type = T;
+};
+template <class F>
+struct MemberClass {};
+template <class Sig, class C>
+struct MemberClass<Sig C::*> {
+  using type = C;
+};
+// Whether F, one function, is what Overload<Sig> asks for (up to the
+// conversions that overload selection itself allows, such as dropping
+// noexcept).
+template <class Sig, class F, class = void>
+struct FitsOverload : std::is_convertible<F, Sig*> {};
+template <class Sig, class F>
+struct FitsOverload<Sig, F, std::enable_if_t<std::is_member_function_pointer_v<Sig>>>
+    : std::is_convertible<F, Sig> {};
+template <class Sig, class F>
+struct FitsOverload<Sig, F,
+                    std::enable_if_t<!std::is_member_function_pointer_v<Sig> &&
+                                     std::is_member_function_pointer_v<F>>>
+    : std::is_convertible<F, Sig MemberClass<F>::type::*> {};
+template <class>
+constexpr bool kNever = false;
+template <class Sig>
+struct NoSuchOverload {
+  static_assert(kNever<Sig>,
+                "MockItNow: the function has no overload with the signature asked "
+                "for (the Sig of NoSuchOverload<Sig> in this error); write it as "
+                "declared, e.g. int(int) const or int(int) noexcept");
+};
+}  // namespace internal
+
+// Selects one overload by signature: a function type (members: with their
+// const, ref and noexcept qualifiers), or a member-function-pointer type.
 //
-//   REGISTER_OVERLOAD(int(int), Parse);             // free function
+//   REGISTER_OVERLOAD(int(int), Parse);             // free or static function
 //   REGISTER_OVERLOAD(bool(int) const, Stock::Has); // member function
+//   REGISTER_OVERLOAD(int (Codec::*)(int), Codec::Put);  // any member set
+//
+// The class must be written in the signature when a member's overload set
+// also holds a member template: the language deduces no class from a set
+// with a template in it, and only a complete target type resolves it.
 template <class Sig>
 Sig* Overload(Sig* fn) {
   return fn;
@@ -34,6 +75,17 @@ Sig* Overload(Sig* fn) {
 template <class Sig, class C>
 Sig C::*Overload(Sig C::*fn) {
   return fn;
+}
+template <class MemberPtr,
+          class = std::enable_if_t<std::is_member_function_pointer_v<MemberPtr>>>
+MemberPtr Overload(typename internal::Identity<MemberPtr>::type fn) {
+  return fn;
+}
+// One function (not a set) of another signature: say so in words.
+template <class Sig, class F,
+          class = std::enable_if_t<!internal::FitsOverload<Sig, F>::value>>
+internal::NoSuchOverload<Sig> Overload(F) {
+  return {};
 }
 
 // Settings on one expectation, whatever its signature (what RECORD returns).
@@ -120,9 +172,10 @@ class TypedCallHandle : public CallHandle {
     if constexpr (!std::is_void_v<R>) {
       if (!e_) return *this;
       if (e_->ReturnType() != typeid(TypeTag<R>)) {
-        // Only copyable values fit in std::any; arrays (string literals) decay.
+        // Only copyable values fit in std::any; arrays (string literals) decay;
+        // an incomplete type (an opaque handle) is neither.
         using D = std::decay_t<V>;
-        if constexpr (std::is_copy_constructible_v<D>)
+        if constexpr (internal::kCopyable<D>)
           e_->SetReturnErased(std::any(D(std::forward<V>(value))));
         else
           e_->SetReturnErased(std::any());
@@ -187,7 +240,7 @@ class Registered {
 
 // Calls the original and keeps every call's arguments.
 //
-//   auto spy = mocker.Spy(&Audit::Write, "Audit::Write");
+//   auto spy = mocker.MakeSpy(&Audit::Write, "Audit::Write");
 //   RunCheckout();
 //   ASSERT_EQ(spy.CallCount(), 1u);
 //   EXPECT_EQ(spy.Arg<0>(0), "checkout");
@@ -428,15 +481,22 @@ class OutSlot : public OutSlotBase {
   U value_;
 };
 
+template <class U>
+using IsOpaque = std::conjunction<std::disjunction<std::is_class<U>, std::is_union<U>>,
+                                  std::negation<IsComplete<U>>>;
+
 template <class T>
 class OutArg {
  public:
   explicit OutArg(T v) : value_(std::move(v)) {}
-  template <class U, class = std::enable_if_t<std::is_constructible_v<U, const T&>>>
+  // An incomplete class U is let through so that Make() can say why it fails.
+  template <class U, class = std::enable_if_t<std::disjunction_v<
+                         IsOpaque<U>, std::is_constructible<U, const T&>>>>
   operator U*() const {
     return Make<U>();
   }
-  template <class U, class = std::enable_if_t<std::is_constructible_v<U, const T&>>>
+  template <class U, class = std::enable_if_t<std::disjunction_v<
+                         IsOpaque<U>, std::is_constructible<U, const T&>>>>
   operator U&() const {
     return *Make<U>();
   }
@@ -444,11 +504,19 @@ class OutArg {
  private:
   template <class U>
   U* Make() const {
-    Session& s = RequireSession("MockItNow::Out()", __FILE__, __LINE__);
-    auto slot = std::make_unique<OutSlot<U>>(U(value_));
-    U* p = slot->get();
-    s.AddOutSlot(std::move(slot));
-    return p;
+    static_assert(IsComplete<U>::value,
+                  "MockItNow: Out() cannot write a value through a pointer or reference "
+                  "to an incomplete type (an opaque handle); a T** parameter can "
+                  "receive a T*: Out(handle)");
+    if constexpr (IsComplete<U>::value) {
+      Session& s = RequireSession("MockItNow::Out()", __FILE__, __LINE__);
+      auto slot = std::make_unique<OutSlot<U>>(U(value_));
+      U* p = slot->get();
+      s.AddOutSlot(std::move(slot));
+      return p;
+    } else {
+      return nullptr;
+    }
   }
   T value_;
 };

@@ -48,7 +48,7 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4)
 endif()
 
 # One executable per component. Extra code under test for a component goes
-# in cut/<component>*.cpp and is listed in MOCKITNOW_CUT_<component> (an
+# in cut/<component>*.cpp (or .c) and is listed in MOCKITNOW_CUT_<component> (an
 # instrumented static library of its own); extra test sources in
 # MOCKITNOW_SRCS_<component>; extra libraries in MOCKITNOW_LIBS_<component>.
 set(MOCKITNOW_TESTS
@@ -68,6 +68,8 @@ set(MOCKITNOW_TESTS
   plugin
   nopie
   amalgam
+  opaque
+  overloads
 )
 if(CMAKE_SIZEOF_VOID_P EQUAL 4)
   list(APPEND MOCKITNOW_TESTS i386_conventions)
@@ -108,6 +110,9 @@ set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
 # The shared library again, from a non-PIE executable (see test_nopie.cpp).
 set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)
 
+# A C library with an opaque handle (C callers and C++ callers).
+set(MOCKITNOW_CUT_opaque cut/opaque.c cut/opaque_c_callers.c cut/opaque_callers.cpp)
+set(MOCKITNOW_CUT_overloads cut/overloads.cpp cut/overloads_callers.cpp)
 set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
 set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
 set(MOCKITNOW_CUT_params cut/params.cpp cut/params_callers.cpp)
@@ -192,3 +197,28 @@ set_tests_properties(no_harness.usage_error_exits_1 PROPERTIES LABELS unit)
 
 # Issue 4: the hard cases (label `hardcases`), in their own directory.
 add_subdirectory(hardcases)
+
+# Issue 17: the refusals are static_asserts in words, and the first error.
+set(_cf_cases
+  "0|"
+  "1|SetArg<I>: argument I points to an incomplete type"
+  "2|Out() cannot write a value through a pointer or reference to an incomplete type"
+  "3|has no overload with the signature asked for"
+  "4|has no overload with the signature asked for")
+set(_cf_names control_compiles setarg_through_opaque_pointer out_through_opaque_pointer
+              overload_of_another_signature overload_noexcept_not_declared)
+foreach(_cf IN LISTS _cf_cases)
+  list(POP_FRONT _cf_names _cf_name)
+  string(REPLACE "|" ";" _cf "${_cf}")
+  list(GET _cf 0 _cf_case)
+  list(GET _cf 1 _cf_msg)
+  set(_cf_msg_arg)
+  if(_cf_msg)
+    set(_cf_msg_arg "-DMESSAGE=${_cf_msg}")
+  endif()
+  add_test(NAME compile_fail.${_cf_name}
+    COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/refusals.cpp -DCASE=${_cf_case}
+            ${_cf_msg_arg} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/first_error.cmake)
+  set_tests_properties(compile_fail.${_cf_name} PROPERTIES LABELS unit)
+endforeach()
