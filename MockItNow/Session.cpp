@@ -148,10 +148,11 @@ std::string Loc(const SourceLoc& l) { return l.file + ":" + std::to_string(l.lin
 // Where a function without a hook lives, when that is another module than
 // the one MockItNow is linked into: getenv is in libc.so.6, which is no code
 // under test, and "compile it with -pg -mfentry" is then the wrong advice.
-// Empty when the function is in this module (the usual advice fits); for a
-// system library it replaces that advice (*replaces = true).
-std::string ForeignModuleHint(const void* code, bool* replaces) {
-  *replaces = false;
+// Empty when the function is in this module (the usual advice fits).
+// Appended to the "no hook call" reason, which stays first: a pure virtual's
+// slot, say, leads to __cxa_pure_virtual in libstdc++, and that reason is
+// still the right one there.
+std::string ForeignModuleHint(const void* code) {
   Dl_info self{}, where{};
   if (!code || !dladdr(reinterpret_cast<const void*>(&KindName), &self) ||
       !dladdr(code, &where) || !where.dli_fname || where.dli_fbase == self.dli_fbase) {
@@ -164,8 +165,7 @@ std::string ForeignModuleHint(const void* code, bool* replaces) {
   bool system = false;
   for (const char* prefix : kSystem) system = system || base.rfind(prefix, 0) == 0;
   if (system) {
-    *replaces = true;
-    return "it is defined in " + base + " (" + path +
+    return "; it is defined in " + base + " (" + path +
            "), a system library, which is not code under test and has no hook: mock the "
            "function of your own code that calls it instead";
   }
@@ -450,10 +450,9 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   }
   EntryInfo info = DecodeEntry(fn);
   if (!info.site) {
-    bool replaces = false;
-    const std::string hint = ForeignModuleHint(info.entry ? info.entry : fn, &replaces);
     throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
-                     std::to_string(line) + "): " + (replaces ? hint : info.error + hint));
+                     std::to_string(line) + "): " + info.error +
+                     ForeignModuleHint(info.entry ? info.entry : fn));
   }
   std::string refused = RefuseSignature(sig);
   if (!refused.empty()) {
