@@ -24,6 +24,7 @@ include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MockItNowPlatform)    # sets MOCKITNOW_ABI and MOCKITNOW_PLATFORM_SOURCES
 include(MockItNowInstrument)  # mockitnow_instrument()
+include(MockItNowGoogleTest)  # mockitnow_find_gtest(), also for projects that add_subdirectory() us
 
 add_library(MockItNow STATIC MockItNow/Session.cpp ${MOCKITNOW_PLATFORM_SOURCES})
 add_library(MockItNow::MockItNow ALIAS MockItNow)
@@ -37,6 +38,14 @@ if(MOCKITNOW_LIBDW_INCLUDE)
 endif()
 # Bind PLT entries at load time so registration can follow them.
 target_link_options(MockItNow INTERFACE "LINKER:-z,now")
+# i386: MockItNow's own objects are position-independent, so they work in a
+# PIE (the default executable of Debian's compilers) as well as in a -no-pie
+# one. Only the code under test needs gcc's -fno-pie (with -mfentry); built
+# -fno-pie, MockItNow's thread_local is an absolute TLS reference that a PIE
+# never relocates (SIGSEGV in the first Mocker).
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+  set_property(TARGET MockItNow PROPERTY POSITION_INDEPENDENT_CODE ON)
+endif()
 set_target_properties(MockItNow PROPERTIES EXPORT_NAME MockItNow)
 
 include(CMakePackageConfigHelpers)
@@ -54,8 +63,13 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfigVersion.cmake
               cmake/MockItNowInstrument.cmake
+              cmake/MockItNowGoogleTest.cmake
               cmake/MockItNowNoPatchableRecords.ld
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow)
+# The i386 toolchain file, for 32-bit consumers on an x86-64 host:
+#   cmake -S . -B build --toolchain <prefix>/lib/cmake/MockItNow/toolchains/i386-linux.cmake
+install(FILES cmake/toolchains/i386-linux.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow/toolchains)
 
 if(MOCKITNOW_BUILD_TESTS OR MOCKITNOW_BUILD_EXAMPLES)
   enable_testing()

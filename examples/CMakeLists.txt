@@ -22,27 +22,53 @@ foreach(example IN LISTS MOCKITNOW_EXAMPLES)
   add_subdirectory(${example})
 endforeach()
 
-# Install/export test (label `install`): installs this build into a temporary
-# prefix, then configures, builds and runs examples/consumer against it with
-# find_package(MockItNow CONFIG REQUIRED), using the same compilers and flags.
+# Consumer tests (label `install`): a project that uses MockItNow as a
+# user's would, configured, built and run with this build's compilers, flags
+# and toolchain (consumer/RunInstallTest.cmake says what each MODE does).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _mockitnow_build_type)
-add_test(NAME install.consumer_builds_against_installed_package
-  COMMAND ${CMAKE_COMMAND}
-    -DBUILD_DIR=${CMAKE_BINARY_DIR}
-    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
-    -DCONFIG=$<CONFIG>
-    -DGENERATOR=${CMAKE_GENERATOR}
-    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-    -DC_COMPILER=${CMAKE_C_COMPILER}
-    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
-    "-DCXX_FLAGS_CONFIG=${CMAKE_CXX_FLAGS_${_mockitnow_build_type}}"
-    "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
-    "-DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}"
-    -DCTEST_COMMAND=${CMAKE_CTEST_COMMAND}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/RunInstallTest.cmake)
-set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES
-  LABELS install
-  TIMEOUT 600
-  RUN_SERIAL ON)  # it builds a project: do not compete with other tests
+function(mockitnow_consumer_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "WITH_GTEST" "MODE;PROJECT" "")
+  if(NOT ARG_PROJECT)
+    set(ARG_PROJECT consumer)
+  endif()
+  add_test(NAME install.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/${ARG_PROJECT}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${name}
+      -DCONFIG=$<CONFIG>
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -DC_COMPILER=${CMAKE_C_COMPILER}
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+      "-DCXX_FLAGS_CONFIG=${CMAKE_CXX_FLAGS_${_mockitnow_build_type}}"
+      "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+      "-DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}"
+      -DCTEST_COMMAND=${CMAKE_CTEST_COMMAND}
+      -DINSTALL_LIBDIR=${CMAKE_INSTALL_LIBDIR}
+      -DMODE=${ARG_MODE}
+      -DWITH_GTEST=${ARG_WITH_GTEST}
+      "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+      -DNM=${CMAKE_NM}
+      -DGTEST_CACHE_DIR=${MOCKITNOW_GTEST_CACHE_DIR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/RunInstallTest.cmake)
+  set_tests_properties(install.${name} PROPERTIES
+    LABELS install
+    TIMEOUT 600
+    RUN_SERIAL ON)  # each builds a project: do not compete with other tests
+endfunction()
+
+# find_package from an install, with a Google Test test (mockitnow_find_gtest).
+mockitnow_consumer_test(consumer_builds_against_installed_package WITH_GTEST)
+# add_subdirectory of the sources, and FetchContent from a local git URL.
+mockitnow_consumer_test(consumer_add_subdirectory MODE add_subdirectory)
+mockitnow_consumer_test(consumer_fetchcontent MODE fetchcontent)
+# A C-only project instrumenting its C library.
+mockitnow_consumer_test(consumer_c_only MODE c-only PROJECT consumer_c)
+if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CROSSCOMPILING_EMULATOR)
+  # A 32-bit consumer that only adds -m32 and links a PIE (the default of
+  # Debian's compilers): MockItNow's own objects must work in it.
+  mockitnow_consumer_test(consumer_m32_pie MODE m32-pie)
+endif()

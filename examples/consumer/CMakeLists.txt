@@ -1,10 +1,27 @@
-# A project that uses an installed MockItNow, as a user's project would:
+# A project that uses MockItNow as a user's project would:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<MockItNow install prefix>
+#   cmake -S . -B build -DCONSUMER_MOCKITNOW_SOURCE=<MockItNow sources>
+#   cmake -S . -B build -DCONSUMER_MOCKITNOW_GIT=<git URL> [-DCONSUMER_MOCKITNOW_GIT_TAG=<commit>]
 # The install test (examples/CMakeLists.txt, label `install`) builds and runs it.
 cmake_minimum_required(VERSION 3.20)
 project(MockItNowConsumer LANGUAGES CXX)
 
-find_package(MockItNow CONFIG REQUIRED)  # MockItNow::MockItNow, mockitnow_instrument()
+# MockItNow::MockItNow, mockitnow_instrument(), mockitnow_find_gtest(): from an
+# install (find_package, the default), from its sources (add_subdirectory),
+# or fetched from a git URL (FetchContent); the install test runs all three.
+set(CONSUMER_MOCKITNOW_SOURCE "" CACHE PATH "add_subdirectory() MockItNow from here")
+set(CONSUMER_MOCKITNOW_GIT "" CACHE STRING "FetchContent MockItNow from this git URL")
+set(CONSUMER_MOCKITNOW_GIT_TAG "HEAD" CACHE STRING "... at this commit")
+if(CONSUMER_MOCKITNOW_SOURCE)
+  add_subdirectory(${CONSUMER_MOCKITNOW_SOURCE} mockitnow)
+elseif(CONSUMER_MOCKITNOW_GIT)
+  include(FetchContent)
+  FetchContent_Declare(MockItNow GIT_REPOSITORY ${CONSUMER_MOCKITNOW_GIT}
+                                 GIT_TAG ${CONSUMER_MOCKITNOW_GIT_TAG})
+  FetchContent_MakeAvailable(MockItNow)
+else()
+  find_package(MockItNow CONFIG REQUIRED)
+endif()
 
 # The code under test, built with the hook.
 add_library(greeting STATIC greeting.cpp directory.cpp)
@@ -17,3 +34,15 @@ target_link_libraries(consumer_test PRIVATE greeting MockItNow::MockItNow)
 
 enable_testing()
 add_test(NAME consumer_test COMMAND consumer_test)
+
+# With Google Test, from the installed package's mockitnow_find_gtest():
+# the system's on 64-bit, built from /usr/src/googletest for a 32-bit target.
+option(CONSUMER_WITH_GTEST "Also build a Google Test test" OFF)
+if(CONSUMER_WITH_GTEST)
+  mockitnow_find_gtest()
+  add_executable(consumer_gtest test_consumer_gtest.cpp)
+  target_link_libraries(consumer_gtest PRIVATE greeting MockItNow::MockItNow GTest::gtest_main)
+  target_compile_definitions(consumer_gtest PRIVATE
+    CONSUMER_POINTER_SIZE=${CMAKE_SIZEOF_VOID_P})
+  add_test(NAME consumer_gtest COMMAND consumer_gtest)
+endif()
