@@ -49,6 +49,36 @@ struct FitsOverload<Sig, F,
     : std::is_convertible<F, Sig MemberClass<F>::type::*> {};
 template <class>
 constexpr bool kNever = false;
+// What REGISTER, SPY and MOCKITNOW_EXPECT_CALL give back for something that is
+// not a mockable function: the type's only use is to say why, in words, as
+// the first error (the real handle types would fail first, deep inside).
+template <class F>
+struct Unmockable {
+  using P = std::remove_cv_t<std::remove_pointer_t<F>>;
+  static constexpr bool kFunction =
+      std::is_function_v<P> || std::is_member_function_pointer_v<F>;
+  static constexpr bool kObject = std::is_pointer_v<F> && std::is_class_v<P>;
+  static_assert(!kFunction,
+                "MockItNow: a variadic function (one declared with ...) cannot be "
+                "mocked: its arguments have no types to check or replay. Mock the "
+                "function that calls it, or a non-variadic wrapper");
+  static_assert(!kObject,
+                "MockItNow: a lambda, std::function or other function object is not "
+                "a function with an entry to hook: register the function it calls "
+                "(or the member function, &Class::operator())");
+  static_assert(!std::is_member_object_pointer_v<F>,
+                "MockItNow: this names a data member, not a function: only functions "
+                "and member functions can be mocked");
+  static_assert(kFunction || kObject || std::is_member_object_pointer_v<F>,
+                "MockItNow: this is not a function or a member function: REGISTER, "
+                "SPY and MOCKITNOW_EXPECT_CALL take the function's name");
+};
+template <class F, bool = FnTraits<F>::kSupported>
+struct HandlesOf {
+  using Registered = Unmockable<F>;
+  using Expectation = Unmockable<F>;
+  using Spy = Unmockable<F>;
+};
 template <class Sig>
 struct NoSuchOverload {
   static_assert(kNever<Sig>,
@@ -169,7 +199,8 @@ class TypedCallHandle : public CallHandle {
   TypedCallHandle& Return(V&& value) {
     static_assert(!std::is_void_v<R>, "MockItNow: EXPECT_RETURN on a void call; "
                                       "record it as a plain call instead");
-    if constexpr (!std::is_void_v<R>) {
+    if constexpr (!std::is_void_v<R>) internal::CheckReturnable<R, V>();
+    if constexpr (!std::is_void_v<R> && internal::Returnable<R, V>()) {
       if (!e_) return *this;
       if (e_->ReturnType() != typeid(TypeTag<R>)) {
         // Only copyable values fit in std::any; arrays (string literals) decay;
@@ -271,6 +302,15 @@ class Spy {
   E* e_;
 };
 
+namespace internal {
+template <class F>
+struct HandlesOf<F, true> {
+  using Registered = ::MockItNow::Registered<F>;
+  using Expectation = typename FnTraits<F>::T::E&;
+  using Spy = ::MockItNow::Spy<F>;
+};
+}  // namespace internal
+
 class Mocker {
  public:
   // The defaults record where the Mocker was created, for messages.
@@ -284,12 +324,16 @@ class Mocker {
   //
   //   mocker.Register(&Config::Load, "Config::Load");
   template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
-  Registered<F> Register(F fn, const char* name = nullptr,
-                         const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
-    CheckSupported<F>();
-    std::string error;
-    const void* code = internal::CodeAddress(fn, nullptr, &error);
-    return Registered<F>(RegisterCode<F>(code, name, file, line, error, false));
+  typename internal::HandlesOf<F>::Registered Register(
+      F fn, const char* name = nullptr, const char* file = __builtin_FILE(),
+      int line = __builtin_LINE()) {
+    if constexpr (!internal::FnTraits<F>::kSupported) {
+      return {};
+    } else {
+      std::string error;
+      const void* code = internal::CodeAddress(fn, nullptr, &error);
+      return Registered<F>(RegisterCode<F>(code, name, file, line, error, false));
+    }
   }
 
   // Registers the implementation that `object`'s dynamic type uses for the
@@ -298,43 +342,54 @@ class Mocker {
   //   FileStore store;
   //   mocker.RegisterVirtual(store, &FileStore::Save, "FileStore::Save");
   template <class C, class F, internal::CallConv = internal::FnTraits<F>::kConv>
-  Registered<F> RegisterVirtual(const C& object, F fn, const char* name = nullptr,
-                                const char* file = __builtin_FILE(),
-                                int line = __builtin_LINE()) {
-    CheckSupported<F>();
-    std::string error;
-    using Cls = typename internal::FnTraits<F>::Class;
-    const void* self = static_cast<const void*>(static_cast<const Cls*>(&object));
-    const void* code = internal::CodeAddress(fn, self, &error);
-    return Registered<F>(RegisterCode<F>(code, name, file, line, error, false));
+  typename internal::HandlesOf<F>::Registered RegisterVirtual(
+      const C& object, F fn, const char* name = nullptr,
+      const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
+    if constexpr (!internal::FnTraits<F>::kSupported) {
+      return {};
+    } else {
+      std::string error;
+      using Cls = typename internal::FnTraits<F>::Class;
+      const void* self = static_cast<const void*>(static_cast<const Cls*>(&object));
+      const void* code = internal::CodeAddress(fn, self, &error);
+      return Registered<F>(RegisterCode<F>(code, name, file, line, error, false));
+    }
   }
 
   // Direct expectation (Google Mock style); registers `fn` if needed.
   //
   //   mocker.Expect(&Config::Load, "Config::Load").With("app.cfg").Return(7);
   template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
-  typename internal::FnTraits<F>::T::E& Expect(F fn, const char* name = nullptr,
-                                               const char* file = __builtin_FILE(),
-                                               int line = __builtin_LINE()) {
-    CheckSupported<F>();
-    using E = typename internal::FnTraits<F>::T::E;
-    internal::Registration* reg = Reuse(fn, name, file, line);
-    auto e = std::make_unique<E>(reg);
-    E* raw = e.get();
-    raw->set_loc({file, line});
-    s_->AddDirect(std::move(e), false);
-    return *raw;
+  typename internal::HandlesOf<F>::Expectation Expect(F fn, const char* name = nullptr,
+                                                      const char* file = __builtin_FILE(),
+                                                      int line = __builtin_LINE()) {
+    if constexpr (!internal::FnTraits<F>::kSupported) {
+      return {};
+    } else {
+      using E = typename internal::FnTraits<F>::T::E;
+      internal::Registration* reg = Reuse(fn, name, file, line);
+      auto e = std::make_unique<E>(reg);
+      E* raw = e.get();
+      raw->set_loc({file, line});
+      s_->AddDirect(std::move(e), false);
+      return *raw;
+    }
   }
 
   // A spy: calls the original and keeps the arguments of every call.
   template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
-  Spy<F> MakeSpy(F fn, const char* name = nullptr, const char* file = __builtin_FILE(),
-                 int line = __builtin_LINE()) {
-    auto& e = Expect(fn, name, file, line);
-    e.CallOriginal().AnyNumber();
-    e.EnableCapture();
-    e.is_spy = true;
-    return Spy<F>(&e);
+  typename internal::HandlesOf<F>::Spy MakeSpy(F fn, const char* name = nullptr,
+                                               const char* file = __builtin_FILE(),
+                                               int line = __builtin_LINE()) {
+    if constexpr (!internal::FnTraits<F>::kSupported) {
+      return {};
+    } else {
+      auto& e = Expect(fn, name, file, line);
+      e.CallOriginal().AnyNumber();
+      e.EnableCapture();
+      e.is_spy = true;
+      return Spy<F>(&e);
+    }
   }
 
   // Calls made to a registered function (0 if it is not registered).
@@ -358,13 +413,6 @@ class Mocker {
   static Mocker* Current();
 
  private:
-  template <class F>
-  static void CheckSupported() {
-    static_assert(internal::FnTraits<F>::kSupported,
-                  "MockItNow: this is not a mockable function type (variadic "
-                  "functions cannot be mocked; pass a function or member "
-                  "function pointer)");
-  }
   template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
   internal::Registration* RegisterCode(const void* code, const char* name,
                                        const char* file, int line,

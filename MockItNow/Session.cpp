@@ -726,6 +726,13 @@ void Session::EnterPhase(Phase p, const char* file, int line) {
 
 void Session::LeavePhase(Phase p, bool unwinding) {
   if (p == Phase::kRecord) {
+    if (!unwinding && DropUntakenOutSlots()) {
+      ReportUsage("MockItNow: MockItNow::Out() was given to a call that recorded no "
+                  "out-parameter from it (a function that is not registered, or a "
+                  "parameter taken by value); Out() stands for a pointer or non-const "
+                  "reference that the call writes through",
+                  phase_loc.file.c_str(), phase_loc.line);
+    }
     phase = Phase::kSetup;
   } else if (p == Phase::kReplay) {
     phase = Phase::kDone;
@@ -735,8 +742,21 @@ void Session::LeavePhase(Phase p, bool unwinding) {
 
 const OutSlotBase* Session::FindOutSlot(const void* address) const {
   for (auto& s : out_slots_)
-    if (s->address() == address) return s.get();
+    if (s->address() == address) {
+      s->taken = true;
+      return s.get();
+    }
   return nullptr;
+}
+
+std::size_t Session::DropUntakenOutSlots() {
+  std::size_t n = 0;
+  for (auto& s : out_slots_)
+    if (!s->taken) {
+      s->taken = true;
+      ++n;
+    }
+  return n;
 }
 
 OutSlotBase* Session::AddOutSlot(std::unique_ptr<OutSlotBase> slot) {

@@ -70,6 +70,7 @@ set(MOCKITNOW_TESTS
   amalgam
   opaque
   overloads
+  api_suite
 )
 if(CMAKE_SIZEOF_VOID_P EQUAL 4)
   list(APPEND MOCKITNOW_TESTS i386_conventions)
@@ -113,6 +114,8 @@ set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)
 # A C library with an opaque handle (C callers and C++ callers).
 set(MOCKITNOW_CUT_opaque cut/opaque.c cut/opaque_c_callers.c cut/opaque_callers.cpp)
 set(MOCKITNOW_CUT_overloads cut/overloads.cpp cut/overloads_callers.cpp)
+# One function per kind of parameter and return type (the API suite).
+set(MOCKITNOW_CUT_api_suite cut/api_suite.cpp)
 set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
 set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
 set(MOCKITNOW_CUT_params cut/params.cpp cut/params_callers.cpp)
@@ -199,15 +202,37 @@ set_tests_properties(no_harness.usage_error_exits_1 PROPERTIES LABELS unit)
 add_subdirectory(hardcases)
 
 # Issue 17: the refusals are static_asserts in words, and the first error.
+# They depend on the compiler only (not on the build type, the ABI or the
+# backend), so they run on the Debug legs of the normal backend, where each
+# compiler is covered, and not once per leg.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug" AND NOT MOCKITNOW_PATCHABLE_TESTS)
+  set(MOCKITNOW_COMPILE_FAIL_TESTS ON)
+else()
+  set(MOCKITNOW_COMPILE_FAIL_TESTS OFF)
+endif()
 set(_cf_cases
   "0|"
   "1|SetArg<I>: argument I points to an incomplete type"
   "2|Out() cannot write a value through a pointer or reference to an incomplete type"
   "3|has no overload with the signature asked for"
-  "4|has no overload with the signature asked for")
+  "4|has no overload with the signature asked for"
+  "5|MockItNow: a variadic function (one declared with ...) cannot be mocked"
+  "6|MockItNow: a variadic function (one declared with ...) cannot be mocked"
+  "7|MockItNow: a lambda, std::function or other function object is not a function"
+  "8|MockItNow: a lambda, std::function or other function object is not a function"
+  "9|MockItNow: this names a data member, not a function"
+  "10|cannot be converted to the function's return type"
+  "11|cannot be converted to the function's return type"
+  "12|cannot be converted to the function's return type")
 set(_cf_names control_compiles setarg_through_opaque_pointer out_through_opaque_pointer
-              overload_of_another_signature overload_noexcept_not_declared)
+              overload_of_another_signature overload_noexcept_not_declared
+              register_variadic spy_variadic register_lambda expect_std_function
+              register_data_member expect_return_unconvertible
+              default_return_unconvertible direct_return_unconvertible)
 foreach(_cf IN LISTS _cf_cases)
+  if(NOT MOCKITNOW_COMPILE_FAIL_TESTS)
+    break()
+  endif()
   list(POP_FRONT _cf_names _cf_name)
   string(REPLACE "|" ";" _cf "${_cf}")
   list(GET _cf 0 _cf_case)

@@ -165,6 +165,48 @@ TEST(Misuse, SetOutOnAnInputArgument) {
   EXPECT_TRUE(Contains(c.All(), "not a pointer or reference to non-const")) << c.All();
 }
 
+TEST(Misuse, OutOnAByValueParameterIsRefused) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  RECORD { EXPECT_RETURN(Basics::Twice(MockItNow::Out(5)), 10); }
+  EXPECT_TRUE(Contains(c.All(), "MockItNow::Out() was given to a parameter of "
+                                "Basics::Twice(int) taken by value"))
+      << c.All();
+  EXPECT_TRUE(c.Has(Kind::kUsage));
+  REPLAY { Basics::Twice(5); }
+}
+
+TEST(Misuse, OutGivenToAnUnrecordedCallIsReportedAtTheEndOfRecord) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  RECORD {
+    int out = 0;
+    int* p = MockItNow::Out(7);  // given to nothing MockItNow records
+    (void)p;
+    (void)out;
+  }
+  EXPECT_TRUE(Contains(c.All(), "MockItNow::Out() was given to a call that recorded no "
+                                "out-parameter from it"))
+      << c.All();
+  REPLAY {}
+}
+
+TEST(Misuse, OutOnAPointerParameterIsNotReported) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::ReadSize);
+  RECORD {
+    EXPECT_RETURN(Basics::ReadSize("a.png", MockItNow::Out(3), MockItNow::Out(4)), true);
+  }
+  int w = 0, h = 0;
+  REPLAY { EXPECT_TRUE(Basics::ReadSize("a.png", &w, &h)); }
+  EXPECT_EQ(w, 3);
+  EXPECT_EQ(h, 4);
+  EXPECT_TRUE(c.failures.empty()) << c.All();
+}
+
 TEST(Misuse, PredicateOfTheWrongType) {
   CollectFailures c;
   MockItNow::Mocker mocker;

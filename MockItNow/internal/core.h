@@ -242,6 +242,9 @@ class OutSlotBase {
   virtual const void* address() const = 0;
   virtual const std::type_info& type() const = 0;
   virtual std::any value() const = 0;
+  // Set when a recorded call took the slot as an out-parameter; a slot no
+  // call took was given to a by-value parameter (or to an unrecorded call).
+  mutable bool taken = false;
 };
 
 // What registration needs to know about a signature.
@@ -306,6 +309,8 @@ class Session {
   ExpectationBase* LastRecorded() const { return last_recorded_; }
   const OutSlotBase* FindOutSlot(const void* address) const;
   OutSlotBase* AddOutSlot(std::unique_ptr<OutSlotBase> slot);
+  // Counts the Out() slots no recorded call took, and marks them taken.
+  std::size_t DropUntakenOutSlots();
 
   Phase phase = Phase::kSetup;
   bool ordered = true;

@@ -272,6 +272,30 @@ class ArgMatcher {
   std::string desc_;
 };
 
+// Whether a value of type V can be what a function returning R returns:
+// R built from V, or (R a reference) bound to V's object. The pointee of an
+// opaque pointer or reference is only asked about when it is complete.
+template <class R, class V>
+constexpr bool Returnable() {
+  using T = std::remove_cv_t<std::remove_reference_t<R>>;
+  using U = std::remove_reference_t<V>;
+  if constexpr (std::is_reference_v<R> && std::is_lvalue_reference_v<V> &&
+                std::is_convertible_v<U*, std::remove_reference_t<R>*>) {
+    return true;
+  } else if constexpr (IsComplete<T>::value) {
+    return std::is_constructible_v<T, V&&>;
+  } else {
+    return std::is_convertible_v<V&&, T>;
+  }
+}
+template <class R, class V>
+constexpr void CheckReturnable() {
+  static_assert(Returnable<R, V>(),
+                "MockItNow: the value given to EXPECT_RETURN, Return or DefaultReturn "
+                "cannot be converted to the function's return type (R in this "
+                "error's context; V is the value's type): give a value of that type");
+}
+
 template <class R>
 struct ReturnHolder {
   using Stored = std::remove_cv_t<R>;
@@ -391,7 +415,8 @@ class TypedExpectation : public ExpectationBase {
   TypedExpectation& Return(V&& v) {
     static_assert(!std::is_void_v<R>, "MockItNow: Return() on a void function");
     if constexpr (!std::is_void_v<R>) {
-      ret_.Set(std::forward<V>(v));
+      CheckReturnable<R, V>();
+      if constexpr (Returnable<R, V>()) ret_.Set(std::forward<V>(v));
       action_ = ActionKind::kReturn;
     }
     return *this;
@@ -595,6 +620,12 @@ class TypedExpectation : public ExpectationBase {
   // become out-parameters.
   void CaptureRecorded(ArgsRef& args, Session* s) {
     CaptureImpl(args, s, std::make_index_sequence<kArity>{});
+    if (s->DropUntakenOutSlots()) {
+      Usage("MockItNow::Out() was given to a parameter of " + reg_->name +
+            " taken by value (or to a call before it that was not recorded); Out() "
+            "stands for an out-parameter, a pointer or non-const reference the call "
+            "writes through: pass the value itself to expect it");
+    }
   }
 
   static std::string PrintArgs(const void* args) {
@@ -909,8 +940,9 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
     if (s->intercept_all_threads) lock.lock();
     if (s->phase == Phase::kRecord) {
       auto e = std::make_unique<E>(reg);
-      e->CaptureRecorded(args, s);
-      s->AddRecorded(std::move(e));
+      E* raw = e.get();
+      s->AddRecorded(std::move(e));  // first: it gives the call its location
+      raw->CaptureRecorded(args, s);
       return E::RecordResult(reg);
     }
     ++reg->calls;
@@ -977,7 +1009,10 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
     alignas(16) unsigned char bytes[ArgBytes() ? ArgBytes() : 1];
     void* ptr[sizeof...(P) ? sizeof...(P) : 1];
     std::memcpy(bytes, from.bytes, std::min(ArgBytes(), sizeof from.bytes));
-    for (std::size_t i = 0; i < sizeof...(P); ++i) {
+    // The backend reads no more than kMaxArgs arguments (it refuses such a
+    // signature at registration), so neither does this.
+    constexpr std::size_t kRead = std::min(sizeof...(P), ArgsCall::kMaxArgs);
+    for (std::size_t i = 0; i < kRead; ++i) {
       auto* p = static_cast<unsigned char*>(from.ptr[i]);
       const bool copied = p >= from.bytes && p < from.bytes + sizeof from.bytes;
       ptr[i] = copied ? bytes + (p - from.bytes) : p;

@@ -63,7 +63,7 @@ add_test(NAME hardcases.variadic_refused_at_compile_time
           -I${PROJECT_SOURCE_DIR} -I${_hc_dir} ${_hc_dir}/variadic_refused.cpp)
 set_tests_properties(hardcases.variadic_refused_at_compile_time PROPERTIES
   LABELS hardcases
-  PASS_REGULAR_EXPRESSION "variadic functions cannot be mocked")
+  PASS_REGULAR_EXPRESSION "MockItNow: a variadic function \\(one declared with \\.\\.\\.\\) cannot be mocked")
 
 # ---- 4.4 optimiser hazards -----------------------------------------------------
 # Always -O2 (also on the debug legs): the hazards are the optimiser's.
