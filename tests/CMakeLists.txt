@@ -126,7 +126,7 @@ set(MOCKITNOW_CUT_exceptions cut/exceptions.cpp cut/exceptions_callers.cpp
 set(MOCKITNOW_CUT_threads cut/threads.cpp cut/threads_callers.cpp)
 # One-file library, C++ and C: helpers and their callers in the same file,
 # under mockitnow_instrument()'s default inlining policy.
-set(MOCKITNOW_CUT_amalgam cut/amalgam.cpp cut/amalgam_c.c)
+set(MOCKITNOW_CUT_amalgam cut/amalgam.cpp cut/amalgam_c.c cut/minijson.cpp)
 set(MOCKITNOW_SRCS_multi_tu test_multi_tu_b.cpp)
 set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
 

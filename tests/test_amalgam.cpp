@@ -9,6 +9,7 @@
 
 #include "cut/amalgam.h"
 #include "cut/amalgam_c.h"
+#include "cut/minijson.h"
 #include "test_support.h"
 
 TEST(Amalgam, HelperMockedThroughItsSameFileCaller) {
@@ -78,4 +79,98 @@ TEST(Amalgam, CHelperMockedThroughItsSameFileCaller) {
   REPLAY { EXPECT_EQ(amalgam_c_parse("999"), 111); }
   // The mock answers 1 for every character, so the loop runs on to the end.
   EXPECT_EQ(digit.CallCount(), std::strlen("999"));
+}
+
+// ---- minijson: a ~300-line single-file library (cut/minijson.cpp) ---------
+
+namespace {
+const char kDoc[] =
+    "{\"name\": \"a\\u0041\\tb\", \"n\": [1, -2.5, 3e1], \"ok\": true,"
+    " \"none\": null, \"blob\": \"QUJD\"}";
+
+// Spies on `fn`, runs `drive` (public entry points only) and checks that the
+// spy saw the helper: a same-file call inlined at -O2 would leave it at 0.
+#define EXPECT_REACHED(fn, drive)                                          \
+  do {                                                                     \
+    MockItNow::Mocker mocker;                                              \
+    auto spy = SPY(fn);                                                    \
+    drive;                                                                 \
+    EXPECT_GT(spy.CallCount(), 0u) << #fn " was bypassed by " #drive;      \
+  } while (0)
+}  // namespace
+
+TEST(Amalgam, EveryMinijsonFunctionIsReachedThroughThePublicEntryPoints) {
+  using namespace minijson;
+  const std::string doc = kDoc;
+  std::string error;
+  Value v;
+  EXPECT_REACHED(IsSpace, RoundTrip(doc));
+  EXPECT_REACHED(IsDigit, RoundTrip(doc));
+  EXPECT_REACHED(HexValue, RoundTrip(doc));
+  EXPECT_REACHED(ParseNumber, SumNumbers(doc));
+  EXPECT_REACHED(Unescape, RoundTrip(doc));
+  EXPECT_REACHED(Escape, RoundTrip(doc));
+  EXPECT_REACHED(Lexer::Next, RoundTrip(doc));
+  EXPECT_REACHED(Lexer::Peek, RoundTrip(doc));
+  EXPECT_REACHED(Lexer::Get, RoundTrip(doc));
+  EXPECT_REACHED(Lexer::SkipSpace, RoundTrip(doc));
+  EXPECT_REACHED(Lexer::LexNumber, RoundTrip(doc));
+  EXPECT_REACHED(Lexer::LexString, RoundTrip(doc));
+  EXPECT_REACHED(Lexer::LexWord, RoundTrip(doc));
+  EXPECT_REACHED(Parser::Parse, ParseText(doc, &v, &error));
+  EXPECT_REACHED(Parser::ParseValue, ParseText(doc, &v, &error));
+  EXPECT_REACHED(Parser::ParseArray, ParseText(doc, &v, &error));
+  EXPECT_REACHED(Parser::ParseObject, ParseText(doc, &v, &error));
+  EXPECT_REACHED(Parser::Fail, ParseText("[1,", &v, &error));
+  EXPECT_REACHED(EncodeNumber, RoundTrip(doc));
+  EXPECT_REACHED(Encode, RoundTrip(doc));
+  EXPECT_REACHED(Base64Encode, BlobObject("k", "xyz"));
+  EXPECT_REACHED(Base64Decode, BlobField(doc, "blob"));
+  EXPECT_REACHED(Base64Digit, BlobField(doc, "blob"));
+  EXPECT_REACHED(ParseText, SumNumbers(doc));
+}
+
+TEST(Amalgam, MinijsonBehavesAsWrittenWhenNothingIsMocked) {
+  using namespace minijson;
+  EXPECT_EQ(RoundTrip(kDoc),
+            "{\"blob\":\"QUJD\",\"n\":[1,-2.5,30],\"name\":\"aA\\tb\",\"none\":null,"
+            "\"ok\":true}");
+  EXPECT_EQ(BlobField(kDoc, "blob"), "ABC");
+  EXPECT_EQ(BlobObject("k", "ABC"), "{\"k\":\"QUJD\"}");
+  EXPECT_DOUBLE_EQ(SumNumbers(kDoc), 28.5);
+  Value v;
+  std::string error;
+  EXPECT_FALSE(ParseText("[1,", &v, &error));
+  EXPECT_EQ(error, "unexpected end at offset 3");
+}
+
+TEST(Amalgam, MinijsonHelperDefaultChangesWhatTheParserDecodes) {
+  MockItNow::Mocker mocker;
+  REGISTER(minijson::Base64Digit).DefaultReturn(0);
+  EXPECT_EQ(minijson::BlobField(kDoc, "blob"), std::string(3, '\0'));
+}
+
+TEST(Amalgam, MinijsonMemberMockedFromAMemberOfItsOwnClass) {
+  MockItNow::Mocker mocker;
+  MOCKITNOW_EXPECT_CALL(minijson::Parser::ParseArray).Return(false);  // from ParseValue
+  minijson::Value v;
+  std::string error = "untouched";
+  EXPECT_FALSE(minijson::ParseText("[1]", &v, &error));
+  EXPECT_EQ(error, "");  // the real ParseArray, and so Fail(), never ran
+}
+
+TEST(Amalgam, MinijsonOutParameterOfASameFileHelper) {
+  MockItNow::Mocker mocker;
+  REGISTER(minijson::ParseNumber).DefaultCallOriginal();
+  RECORD { EXPECT_RETURN(minijson::ParseNumber("7", MockItNow::Out(70.0)), true); }
+  REPLAY { EXPECT_DOUBLE_EQ(minijson::SumNumbers("[7, 1]"), 71.0); }
+}
+
+TEST(Amalgam, MinijsonFailureReasonSeenByASpy) {
+  MockItNow::Mocker mocker;
+  auto spy = SPY(minijson::Parser::Fail);
+  minijson::Value v;
+  EXPECT_FALSE(minijson::ParseText("[1,", &v, nullptr));
+  ASSERT_EQ(spy.CallCount(), 1u);
+  EXPECT_EQ(spy.Arg<0>(0), "unexpected end");
 }

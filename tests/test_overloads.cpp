@@ -38,6 +38,26 @@ TEST(Overloads, StaticMemberSetWithATemplate) {
   }
 }
 
+TEST(Overloads, StaticAndNonStaticInOneSet) {
+  {
+    MockItNow::Mocker mocker;
+    REGISTER_OVERLOAD(int(int), Ovl::Both);  // the static one
+    RECORD { EXPECT_RETURN(Ovl::Both(1), -1); }
+    REPLAY {
+      EXPECT_EQ(OvlCallers::BothStatic(1), -1);
+      EXPECT_EQ(OvlCallers::BothMember(), 91);  // the member is not mocked
+    }
+  }
+  {
+    MockItNow::Mocker mocker;
+    auto spy = SPY_OVERLOAD(int(double) const, Ovl::Both);  // the member
+    EXPECT_EQ(OvlCallers::BothMember(), 91);
+    EXPECT_EQ(OvlCallers::BothStatic(2), 92);
+    ASSERT_EQ(spy.CallCount(), 1u);
+    EXPECT_EQ(spy.Arg<0>(0), 0.5);
+  }
+}
+
 TEST(Overloads, ConstAndNonConst) {
   MockItNow::Mocker mocker;
   REGISTER_OVERLOAD(int(int) const, Ovl::Cv);

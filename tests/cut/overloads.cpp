@@ -10,6 +10,8 @@ int Ovl::Nx(int x) noexcept { return 50 + x; }
 int Ovl::Nx(double) noexcept { return 51; }
 int Ovl::Stat(int x) { return 60 + x; }
 int Ovl::Stat(double) { return 61; }
+int Ovl::Both(int x) { return 90 + x; }
+int Ovl::Both(double) const { return 91; }
 int Pick(int x) { return 70 + x; }
 int Pick(double) { return 71; }
 

@@ -19,6 +19,8 @@ struct Ovl {
   static int Stat(double);                       // 61
   template <class T>
   static int Stat(T*) { return 62; }
+  static int Both(int x);                        // 90 + x: static...
+  int Both(double) const;                        // 91: ...and a member, one set
 };
 int Pick(int x);                                 // 70 + x
 int Pick(double);                                // 71
@@ -41,6 +43,8 @@ int StatD();           // Ovl::Stat(0.5)
 int Pick(int x);       // ::Pick(x)
 int PickD();           // ::Pick(0.5)
 int Hidden(int x);     // calls the static Hidden directly
+int BothStatic(int x); // Ovl::Both(x)
+int BothMember();      // a const Ovl's Both(0.5)
 }  // namespace OvlCallers
 
 #endif  // MOCKITNOW_TESTS_CUT_OVERLOADS_H_

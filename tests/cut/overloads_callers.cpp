@@ -22,6 +22,11 @@ int RefR() { return Ovl().Ref(); }
 int Nx(int x) { return Ovl().Nx(x); }
 int Stat(int x) { return Ovl::Stat(x); }
 int StatD() { return Ovl::Stat(0.5); }
+int BothStatic(int x) { return Ovl::Both(x); }
+int BothMember() {
+  const Ovl o{};
+  return o.Both(0.5);
+}
 int Pick(int x) { return ::Pick(x); }
 int PickD() { return ::Pick(0.5); }
 }  // namespace OvlCallers
