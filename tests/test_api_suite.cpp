@@ -287,6 +287,17 @@ TEST(ApiSuite, StringView) {
   }
 }
 
+TEST(ApiSuite, StringViewIsCopiedWhenRecorded) {
+  MockItNow::Mocker mocker;
+  REGISTER(Api::StringView);
+  RECORD {
+    std::string* key = new std::string("a rather long key, not in SSO");
+    EXPECT_RETURN(Api::StringView(*key), std::size_t{3});
+    delete key;  // the recorded view's characters are gone
+  }
+  REPLAY { EXPECT_EQ(Api::StringView("a rather long key, not in SSO"), 3u); }
+}
+
 TEST(ApiSuite, DecayedArray) {
   const int values[3] = {1, 2, 3};
   {

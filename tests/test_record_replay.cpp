@@ -235,3 +235,32 @@ TEST(RecordReplay, CStringArgumentsCompareByContent) {
   s += "lo";
   REPLAY { Basics::Log(s.c_str()); }
 }
+
+// A C string is copied when it is recorded: the caller's buffer may be gone
+// by REPLAY (issue 13: the pointer was kept, and REPLAY read freed memory).
+TEST(RecordReplay, RecordedCStringIsCopiedAtRecordTime) {
+  mockitnow_test::CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Log);
+    RECORD {
+      std::string path = "/tmp/recorded.cfg";
+      Basics::Log(path.c_str());
+      path.assign("/tmp/other.cfg");  // overwrites the recorded buffer
+    }
+    REPLAY { Basics::Log("/tmp/other.cfg"); }
+  }
+  ASSERT_TRUE(c.Has(MockItNow::Failure::Kind::kWrongArguments)) << c.All();
+  EXPECT_TRUE(mockitnow_test::Contains(c.All(), "\"/tmp/recorded.cfg\"")) << c.All();
+}
+
+TEST(RecordReplay, RecordedCStringMatchesAfterItsBufferIsGone) {
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Log);
+  RECORD {
+    std::string* path = new std::string("/etc/app.cfg");
+    Basics::Log(path->c_str());
+    delete path;
+  }
+  REPLAY { Basics::Log("/etc/app.cfg"); }
+}

@@ -256,6 +256,56 @@ TEST(ReturnsReferences, ConstReferenceToATemporary) {
   REPLAY { EXPECT_EQ(RetCallers::ConstRefLength(), 100u); }
 }
 
+// A handle's Return after Times() takes the value type-erased; for a
+// reference return the expectation keeps its own copy (issue 13: it pointed
+// into a destroyed temporary: a wrong int, a crash for std::string).
+TEST(ReturnsReferences, UntypedReturnOfAConstReferenceOwnsItsCopy) {
+  MockItNow::Mocker mocker;
+  REGISTER(Ret::ConstRef);
+  RECORD {
+    EXPECT_RETURN(Ret::ConstRef(), std::string("first")).Times(2).Return(
+        std::string(64, 'y'));
+  }
+  REPLAY {
+    EXPECT_EQ(Ret::ConstRef(), std::string(64, 'y'));
+    EXPECT_EQ(RetCallers::ConstRefLength(), 64u);
+  }
+}
+
+TEST(ReturnsReferences, UntypedReturnOfAnIntReferenceOwnsItsCopy) {
+  MockItNow::Mocker mocker;
+  REGISTER(Ret::Ref);
+  RECORD {
+    EXPECT_RETURN(Ret::Ref(), 1).Times(1).Return(5);
+    EXPECT_RETURN(Ret::Ref(), 1).Times(1).Return(7L);  // converted, then kept
+  }
+  REPLAY {
+    int& first = Ret::Ref();
+    int& second = Ret::Ref();
+    EXPECT_EQ(first, 5);
+    EXPECT_EQ(second, 7);
+    EXPECT_NE(&first, &second);
+  }
+}
+
+TEST(ReturnsReferences, ABareRecordedCallNamesTheReferenceType) {
+  CollectFailures c;  // the aborted call is then missing in REPLAY
+  MockItNow::Mocker mocker;
+  REGISTER(Ret::ConstRef);
+  std::string message;
+  RECORD {
+    try {
+      Ret::ConstRef();
+    } catch (const MockItNow::UsageError& e) {
+      message = e.what();
+    }
+  }
+  EXPECT_TRUE(Contains(message, "Ret::ConstRef() returns std::string const&, which a "
+                                "RECORD call cannot make up"))
+      << message;
+  REPLAY {}
+}
+
 TEST(ReturnsFloatingPoint, FloatKeepsItsBits) {
   MockItNow::Mocker mocker;
   REGISTER(Ret::Float);

@@ -55,6 +55,19 @@ std::string TypeName() {
   }
 }
 
+// The type as declared, with its cv-qualifiers and reference ("std::string
+// const&"), for messages that name a return or parameter type.
+template <class T>
+std::string DeclaredTypeName() {
+  using U = std::remove_reference_t<T>;
+  std::string s = TypeName<U>();
+  if (std::is_const_v<U>) s += " const";
+  if (std::is_volatile_v<U>) s += " volatile";
+  if (std::is_lvalue_reference_v<T>) s += "&";
+  if (std::is_rvalue_reference_v<T>) s += "&&";
+  return s;
+}
+
 template <class T>
 std::string PrintValue(const T& v);
 

@@ -17,6 +17,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <string_view>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -203,6 +204,7 @@ class ArgMatcher {
         value_.emplace(static_cast<const D&>(v));
         kind_ = Kind::kValue;
       }
+      if constexpr (kText) KeepText();
     }
   }
   void SetPredicate(std::function<bool(const D&)> fn, std::string desc) {
@@ -266,8 +268,26 @@ class ArgMatcher {
   }
 
  private:
+  // C strings are compared by content and string views refer to the
+  // caller's characters: both are copied when they are taken, so a
+  // recorded argument whose buffer is gone (path.c_str() of a temporary)
+  // still matches, and prints, what was recorded.
+  static constexpr bool kText =
+      std::is_same_v<D, const char*> || std::is_same_v<D, char*> ||
+      std::is_same_v<D, std::string_view>;
+  void KeepText() {
+    if constexpr (std::is_same_v<D, std::string_view>) {
+      text_ = std::make_shared<std::string>(*value_);
+      *value_ = std::string_view(*text_);
+    } else if constexpr (kText) {
+      if (!*value_) return;
+      text_ = std::make_shared<std::string>(*value_);
+      *value_ = const_cast<D>(text_->c_str());
+    }
+  }
   Kind kind_ = Kind::kAny;
   Storage<D> value_;
+  std::shared_ptr<std::string> text_;  // kText: what value_ points into
   std::function<bool(const D&)> pred_;
   std::string desc_;
 };
@@ -605,7 +625,7 @@ class TypedExpectation : public ExpectationBase {
       }
       Usage("Return(): the value has type " + Prettify(Demangle(value.type().name())) +
             " but " + reg_->name + " returns " +
-            TypeName<R>());
+            DeclaredTypeName<R>());
     }
   }
   const std::type_info& ReturnType() const override { return typeid(TypeTag<R>); }
@@ -714,7 +734,7 @@ class TypedExpectation : public ExpectationBase {
       return R{};
     } else {
       std::string msg = "MockItNow: no return value is set for " + reg->name +
-                        ", which returns " + TypeName<R>() +
+                        ", which returns " + DeclaredTypeName<R>() +
                         " (a reference or a type without a default constructor): "
                         "use EXPECT_RETURN(call, value) or Return(value)";
       reg->session->ReportUsage(msg, reg->loc.file.c_str(), reg->loc.line);
@@ -732,7 +752,7 @@ class TypedExpectation : public ExpectationBase {
       return R{};
     } else {
       throw RecordAbort("MockItNow: " + reg->name + " returns " +
-                        TypeName<R>() +
+                        DeclaredTypeName<R>() +
                         ", which a RECORD call cannot make up: record it with "
                         "EXPECT_RETURN(call, value)");
     }
@@ -751,7 +771,12 @@ class TypedExpectation : public ExpectationBase {
 
   template <class V>
   void SetReturnCopy(const V& v) {
-    if constexpr (!std::is_void_v<R>) {
+    if constexpr (std::is_reference_v<R>) {
+      // v is a temporary of the caller (a std::any, a converted copy): a
+      // returned reference must point into a copy this expectation owns.
+      ret_.Set(Decay<R>(v));
+      action_ = ActionKind::kReturn;
+    } else if constexpr (!std::is_void_v<R>) {
       ret_.Set(v);
       action_ = ActionKind::kReturn;
     }
