@@ -9,12 +9,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "MockItNow/MockItNow.h"
 #include "MockItNow/internal/platform.h"
@@ -114,12 +116,84 @@ namespace internal {
 
 namespace {
 
-std::atomic<int> g_active_sessions{0};
 std::atomic<Session*> g_all_threads_session{nullptr};
 std::once_flag g_platform_once;
 
-void UpdateActive() {
-  mockitnow_active = g_active_sessions.load() > 0 ? 1 : 0;
+// mockitnow_active is 1 while any session has a registration. Sessions on
+// several threads come and go at once: the count and the byte change
+// together under one lock, so the byte is never left 0 while a session
+// still counts (the thunk reads it with a plain load; on x86 an ordered
+// store is all it needs). Only these transitions take the lock.
+std::mutex g_active_mutex;
+int g_active_sessions = 0;
+void ActiveAdd(int delta) {
+  std::lock_guard<std::mutex> lock(g_active_mutex);
+  g_active_sessions += delta;
+  __atomic_store_n(&mockitnow_active, g_active_sessions > 0 ? 1 : 0, __ATOMIC_RELEASE);
+}
+
+// Calls from other threads reach a session through g_all_threads_session.
+// Between loading that pointer and taking the registration's in_flight
+// count, such a call holds a pin: g_pins[slot], slot = g_pin_epoch & 1 when
+// it started. A Mocker's end unpublishes its session, then waits for every
+// pin taken before (WaitForPins): after that, each call that found the
+// session holds an in_flight count, and later calls cannot find it. The two
+// counters with the epoch flipped in between keep new pins from starving
+// the wait (every wait is for pins taken before a flip).
+std::atomic<unsigned> g_pin_epoch{0};
+std::atomic<long> g_pins[2];
+std::mutex g_grace_mutex;
+
+template <class Done>
+bool WaitUntil(Done done, std::chrono::steady_clock::time_point until) {
+  for (unsigned spins = 0; !done(); ++spins) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    if (spins < 100)
+      std::this_thread::yield();
+    else
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+  return true;
+}
+
+bool WaitForPins(std::chrono::steady_clock::time_point until) {
+  std::lock_guard<std::mutex> lock(g_grace_mutex);
+  for (int flip = 0; flip < 2; ++flip) {
+    const unsigned old = g_pin_epoch.fetch_add(1) & 1;
+    if (!WaitUntil([old] { return g_pins[old].load() == 0; }, until)) return false;
+  }
+  return true;
+}
+
+// How long a Mocker's end waits for calls on other threads to leave its
+// mocks: MOCKITNOW_END_TIMEOUT_MS, default 10 s.
+std::chrono::milliseconds EndTimeout() {
+  const char* env = std::getenv("MOCKITNOW_END_TIMEOUT_MS");
+  long ms = env ? std::strtol(env, nullptr, 10) : 0;
+  return std::chrono::milliseconds(ms > 0 ? ms : 10000);
+}
+
+// Sessions that cannot be freed (a call on another thread did not leave
+// them in time, or the Mocker ended on another thread): kept for the rest
+// of the process, reachable (they are no leak), never touched again.
+std::mutex g_kept_mutex;
+std::vector<Session*>* g_kept = new std::vector<Session*>;
+void Keep(Session* s) {
+  std::lock_guard<std::mutex> lock(g_kept_mutex);
+  g_kept->push_back(s);
+}
+
+// This thread's session, if it has a live one: a session whose Mocker was
+// destroyed on another thread is kept (never freed) and marked ended, and
+// this thread forgets it here.
+Session* LiveSession(ThreadState& ts) {
+  Session* s = ts.session;
+  if (s && s->ended.load(std::memory_order_acquire)) {
+    ts.session = nullptr;
+    ts.mocker = nullptr;
+    s = nullptr;
+  }
+  return s;
 }
 
 // The thunk's pre-dispatch filter (platform.h): counts per low 16 bits of a
@@ -190,6 +264,7 @@ std::string UnqualifiedName(const std::string& text) {
 
 void SetAllThreadsSession(Session* s, bool on) {
   if (on) {
+    s->shared = true;
     g_all_threads_session.store(s);
   } else {
     g_all_threads_session.compare_exchange_strong(s, nullptr);
@@ -206,16 +281,35 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
   using namespace MockItNow::internal;
   ThreadState& ts = TS();
   if (ts.guard) return nullptr;
-  Session* s = ts.session;
-  if (!s) {
-    s = g_all_threads_session.load(std::memory_order_acquire);
-    if (!s) return nullptr;
+  if (Session* s = ts.session) {
+    if (s->ended.load(std::memory_order_relaxed)) {
+      LiveSession(ts);  // ended on another thread: forget it
+      return nullptr;
+    }
+    Registration* r = s->Lookup(site);
+    if (!r) {
+      s->CloneEntered(site);
+      return nullptr;
+    }
+    ts.current = r;
+    return r->target;
   }
-  Registration* r = s->Lookup(site);
-  if (!r) {
-    s->CloneEntered(site);
-    return nullptr;
+  // Another thread's session (InterceptAllThreads): pinned (see g_pins)
+  // until the registration's in_flight count is taken.
+  if (!g_all_threads_session.load(std::memory_order_relaxed)) return nullptr;
+  const unsigned slot = g_pin_epoch.load() & 1;
+  g_pins[slot].fetch_add(1);
+  Registration* r = nullptr;
+  if (Session* s = g_all_threads_session.load()) {
+    r = s->Lookup(site);
+    if (r)
+      r->in_flight.fetch_add(1, std::memory_order_relaxed);
+    else
+      s->CloneEntered(site);
   }
+  g_pins[slot].fetch_sub(1, std::memory_order_release);
+  if (!r) return nullptr;
+  ts.pin = r;  // released by the trampoline when the mock has finished
   ts.current = r;
   return r->target;
 }
@@ -334,57 +428,114 @@ std::string ExpectationBase::Where() const {
 // ---------------------------------------------------------------------------
 // Session
 
-Session::Session(const char* file, int line) {
+Session::Session(const char* file, int line) : owner(&TS()) {
   std::call_once(g_platform_once, [] { PlatformInit(); });
   loc = {file ? file : "", line};
-  table_.assign(64, {nullptr, nullptr});
+  tables_.push_back(std::make_unique<Table>(64));
+  table_.store(tables_.back().get(), std::memory_order_release);
 }
 
 Session::~Session() {
+  Session* self = this;
+  g_all_threads_session.compare_exchange_strong(self, nullptr);
+  Shutdown();
+}
+
+bool Session::Unpublish() {
+  Session* self = this;
+  g_all_threads_session.compare_exchange_strong(self, nullptr);
+  if (!shared) return true;  // no other thread ever entered it
+  const auto until = std::chrono::steady_clock::now() + EndTimeout();
+  bool drained = WaitForPins(until);
+  drained = drained && WaitUntil(
+                           [this] {
+                             for (auto& reg : regs_)
+                               if (reg->in_flight.load(std::memory_order_acquire)) return false;
+                             return true;
+                           },
+                           until);
+  if (drained) return true;
+  std::string busy;
+  for (auto& reg : regs_) {
+    if (unsigned n = reg->in_flight.load()) {
+      busy += (busy.empty() ? "" : ", ") + reg->name + " (" + std::to_string(n) + " call" +
+              (n == 1 ? "" : "s") + ")";
+    }
+  }
+  if (busy.empty()) busy = "a call that had just found this Mocker";
+  ReportUsage("MockItNow: the Mocker created at " + Loc(loc) + " ends while " + busy +
+                  " on another thread did not return within " +
+                  std::to_string(EndTimeout().count()) +
+                  " ms (a mock that blocks?). Its memory is kept, not freed, so those "
+                  "calls finish safely; every new call runs the real function. Stop "
+                  "the threads before the Mocker ends (MOCKITNOW_END_TIMEOUT_MS sets the "
+                  "wait)",
+              loc.file.c_str(), loc.line);
+  return false;
+}
+
+void Session::Shutdown() {
+  if (shut_down_) return;
+  shut_down_ = true;
   for (auto& reg : regs_) {
     FilterRemove(reg->site);
     if (reg->pad) DisarmPad(reg->pad);  // the NOPs are back
   }
-  for (auto& c : clones_) {
-    FilterRemove(c.site);
-    if (c.pad) DisarmPad(c.pad);
+  {
+    std::lock_guard<std::mutex> lock(clones_mutex_);
+    for (auto& c : clones_) {
+      FilterRemove(c.site);
+      if (c.pad) DisarmPad(c.pad);
+    }
   }
-  if (!regs_.empty()) {
-    --g_active_sessions;
-    UpdateActive();
-  }
-  Session* self = this;
-  g_all_threads_session.compare_exchange_strong(self, nullptr);
+  if (!regs_.empty()) ActiveAdd(-1);
 }
 
 void Session::Insert(const void* key, Registration* reg) {
-  if ((table_used_ + 1) * 2 > table_.size()) {
-    std::vector<std::pair<const void*, Registration*>> old;
-    old.swap(table_);
-    table_.assign(old.size() * 2, {nullptr, nullptr});
-    table_used_ = 0;
-    for (auto& kv : old)
-      if (kv.first) Insert(kv.first, kv.second);
+  Table* t = table_.load(std::memory_order_relaxed);
+  if ((t->used + 1) * 2 > t->mask + 1) {
+    // Grow into a new table, published whole; readers of the old one still
+    // find every key it had, and it is freed with the session.
+    auto grown = std::make_unique<Table>((t->mask + 1) * 2);
+    for (std::size_t i = 0; i <= t->mask; ++i) {
+      const void* k = t->slots[i].key.load(std::memory_order_relaxed);
+      if (!k) continue;
+      for (std::size_t j = Hash(k, grown->mask);; j = (j + 1) & grown->mask) {
+        if (!grown->slots[j].key.load(std::memory_order_relaxed)) {
+          grown->slots[j].reg.store(t->slots[i].reg.load(std::memory_order_relaxed),
+                                    std::memory_order_relaxed);
+          grown->slots[j].key.store(k, std::memory_order_relaxed);
+          ++grown->used;
+          break;
+        }
+      }
+    }
+    t = grown.get();
+    tables_.push_back(std::move(grown));
+    table_.store(t, std::memory_order_release);
   }
-  std::size_t mask = table_.size() - 1;
-  for (std::size_t i = Hash(key, mask);; i = (i + 1) & mask) {
-    if (!table_[i].first) {
-      table_[i] = {key, reg};
-      ++table_used_;
+  for (std::size_t i = Hash(key, t->mask);; i = (i + 1) & t->mask) {
+    if (!t->slots[i].key.load(std::memory_order_relaxed)) {
+      t->slots[i].reg.store(reg, std::memory_order_relaxed);
+      t->slots[i].key.store(key, std::memory_order_release);  // after its value
+      ++t->used;
       return;
     }
   }
 }
 
 Registration* Session::Lookup(const void* site) const {
-  std::size_t mask = table_.size() - 1;
-  for (std::size_t i = Hash(site, mask);; i = (i + 1) & mask) {
-    if (table_[i].first == site) return table_[i].second;
-    if (!table_[i].first) return nullptr;
+  const Table* t = table_.load(std::memory_order_acquire);
+  for (std::size_t i = Hash(site, t->mask);; i = (i + 1) & t->mask) {
+    const void* k = t->slots[i].key.load(std::memory_order_acquire);
+    if (k == site) return t->slots[i].reg.load(std::memory_order_relaxed);
+    if (!k) return nullptr;
   }
 }
 
 void Session::CloneEntered(const void* site) {
+  if (!has_clones_.load(std::memory_order_acquire)) return;
+  std::lock_guard<std::mutex> lock(clones_mutex_);
   for (CloneWatch& c : clones_) {
     if (c.site != site || c.reported) continue;
     // F's body (called through) calling its `.part` clone is F running,
@@ -413,8 +564,12 @@ void Session::WatchClones(const Registration* reg) {
     std::string pad_error;
     if (info.pad && !ArmPad(info, &pad_error)) continue;
     std::string suffix = clone.symbol.substr(code.symbol.size());  // ".constprop.0"
-    clones_.push_back({info.site, info.pad, reg,
-                       reg->name + " [clone " + suffix + "]", false});
+    {
+      std::lock_guard<std::mutex> lock(clones_mutex_);
+      clones_.push_back({info.site, info.pad, reg,
+                         reg->name + " [clone " + suffix + "]", false});
+    }
+    has_clones_.store(true, std::memory_order_release);
     FilterAdd(info.site);
   }
 }
@@ -514,10 +669,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   Insert(raw->site, raw);
   if (info.alias && info.alias != info.site && !Lookup(info.alias)) Insert(info.alias, raw);
   FilterAdd(raw->site);
-  if (regs_.empty()) {
-    ++g_active_sessions;
-    UpdateActive();
-  }
+  if (regs_.empty()) ActiveAdd(1);
   regs_.push_back(std::move(reg));
   WatchClones(raw);
   return raw;
@@ -745,7 +897,7 @@ OutSlotBase* Session::AddOutSlot(std::unique_ptr<OutSlotBase> slot) {
 }
 
 Session& RequireSession(const char* what, const char* file, int line) {
-  Session* s = TS().session;
+  Session* s = LiveSession(TS());
   if (!s) {
     throw UsageError(std::string("MockItNow: ") + what + " at " + file + ":" +
                      std::to_string(line) +
@@ -810,7 +962,7 @@ void ReportThrowMismatch(const char* file, int line, const char* statement,
   std::string m = std::string("Expected: ") + statement +
                   " throws an exception of type " + type + ".\n  Actual: " + actual +
                   ".";
-  if (Session* s = TS().session) ++s->failures;
+  if (Session* s = LiveSession(TS())) ++s->failures;
   GetReporter()->ReportFailure({Failure::Kind::kUsage, m, file, line});
 }
 
@@ -859,7 +1011,7 @@ PhaseScope::~PhaseScope() {
 Mocker::Mocker(const char* file, int line) {
   internal::GuardScope guard;
   internal::ThreadState& ts = internal::TS();
-  if (ts.session) {
+  if (internal::LiveSession(ts)) {
     throw UsageError(std::string("MockItNow: a Mocker is created at ") + file + ":" +
                      std::to_string(line) + " while the one created at " +
                      ts.session->loc.file + ":" + std::to_string(ts.session->loc.line) +
@@ -876,6 +1028,23 @@ Mocker::~Mocker() {
   internal::ThreadState& ts = internal::TS();
   internal::Session& s = *s_;
   const bool unwinding = std::uncaught_exceptions() > 0;
+  // Destroyed on another thread than its own: that thread may still hold
+  // the session (TS().session) and must not find freed memory. It is marked
+  // ended (that thread forgets it at its next use) and kept.
+  const bool foreign = s.owner != &ts;
+  if (foreign) {
+    s.ended.store(true, std::memory_order_release);
+    s.ReportUsage("MockItNow: the Mocker created at " + s.loc.file + ":" +
+                      std::to_string(s.loc.line) +
+                      " is destroyed on another thread than the one that created it; a "
+                      "Mocker must end on its own thread (at the end of its scope there). "
+                      "Its mocks are removed and its memory is kept, not freed; calls on "
+                      "the creating thread run the real functions from now on",
+                  s.loc.file.c_str(), s.loc.line);
+  }
+  // No thread enters the session from here on; calls from other threads
+  // inside its mocks finish first (or, if they do not in time, it is kept).
+  const bool drained = s.Unpublish();
   if (!unwinding) {
     if (s.record_seen && !s.replay_seen) {
       s.ReportUsage("MockItNow: a RECORD block without a REPLAY block; the recorded "
@@ -888,6 +1057,12 @@ Mocker::~Mocker() {
     ts.session = nullptr;
     ts.mocker = nullptr;
   }
+  if (foreign || !drained) {
+    s.Shutdown();  // the real functions run again
+    s.ended.store(true, std::memory_order_release);
+    internal::Keep(s_.release());
+    return;
+  }
   s_.reset();
 }
 
@@ -896,6 +1071,9 @@ void Mocker::InterceptAllThreads(bool all) {
   internal::SetAllThreadsSession(s_.get(), all);
 }
 
-Mocker* Mocker::Current() { return static_cast<Mocker*>(internal::TS().mocker); }
+Mocker* Mocker::Current() {
+  internal::LiveSession(internal::TS());
+  return static_cast<Mocker*>(internal::TS().mocker);
+}
 
 }  // namespace MockItNow

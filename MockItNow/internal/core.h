@@ -9,6 +9,7 @@
 #define MOCKITNOW_INTERNAL_CORE_H_
 
 #include <any>
+#include <atomic>
 #include <exception>
 #include <cstddef>
 #include <functional>
@@ -73,6 +74,10 @@ struct Registration {
   // Why this function's arguments were not read (empty: the generic reason).
   std::string args_unread;
   bool backend_reported = false;       // a backend warning was given once
+  // Calls from other threads (InterceptAllThreads) inside this mock: from
+  // the dispatcher until the mock has finished (PinScope). The Mocker's end
+  // waits for them before it frees anything.
+  std::atomic<unsigned> in_flight{0};
 };
 
 // How the typed layer wants one parameter (`this` included) handed over by a
@@ -168,6 +173,10 @@ struct ThreadState {
   bool guard = false;               // inside MockItNow: intercept nothing
   Session* session = nullptr;       // this thread's Mocker, if any
   Registration* current = nullptr;  // set by dispatch, read by the trampoline
+  // Set by dispatch with `current` for a call from another thread than the
+  // session's (InterceptAllThreads): its in_flight count is held; the
+  // trampoline takes it (TakePin) and releases it when the mock has finished.
+  Registration* pin = nullptr;
   RecordScopeState* record_scope = nullptr;
   void* mocker = nullptr;           // the Mocker owning `session`
   // Hooks that run inside the body (instrument-functions, site == entry):
@@ -182,6 +191,7 @@ struct ThreadState {
     ExpectationBase* chosen = nullptr;
     bool record = false;
     std::exception_ptr error;
+    Registration* pin = nullptr;  // held until Finish (see TakePin)
   } no_args;
   ArgsCall args_call;
 };
@@ -192,8 +202,27 @@ inline ThreadState& TS() {
   return state;
 }
 
-// Keeps MockItNow's own code (and whatever instrumented inline code it
-// reaches) from being intercepted.
+// The in_flight count the dispatcher took for this call, if any (null for a
+// call on the session's own thread); PinScope releases it.
+inline Registration* TakePin() {
+  ThreadState& ts = TS();
+  Registration* reg = ts.pin;
+  ts.pin = nullptr;
+  return reg;
+}
+class PinScope {
+ public:
+  explicit PinScope(Registration* reg) : reg_(reg) {}
+  ~PinScope() {
+    if (reg_) reg_->in_flight.fetch_sub(1, std::memory_order_release);
+  }
+  PinScope(const PinScope&) = delete;
+  PinScope& operator=(const PinScope&) = delete;
+
+ private:
+  Registration* reg_;
+};
+
 // Marks `reg`'s real body as running on this thread (call-through).
 class RunningScope {
  public:
@@ -209,6 +238,8 @@ class RunningScope {
   const Registration* old_;
 };
 
+// Keeps MockItNow's own code (and whatever instrumented inline code it
+// reaches) from being intercepted.
 class GuardScope {
  public:
   GuardScope() : ts_(TS()), old_(ts_.guard) { ts_.guard = true; }
@@ -285,7 +316,7 @@ class Session {
                                 const char* file, int line, const std::string& error,
                                 bool reuse);
   Registration* Find(const void* fn) const;
-  Registration* Lookup(const void* site) const;  // O(1), the dispatcher's
+  Registration* Lookup(const void* site) const;  // O(1), the dispatcher's; any thread
   // The dispatcher found no registration at `site`: if it is the entry of a
   // compiler clone of a registered function, called from outside that
   // function, the mock was bypassed: report it (once per clone).
@@ -319,6 +350,16 @@ class Session {
   unsigned failures = 0;
   std::recursive_mutex mutex;  // taken by trampolines when intercept_all_threads
 
+  // The Mocker's end, in this order (Mocker::~Mocker): Unpublish (no thread
+  // enters the session any more; waits for the calls from other threads
+  // that are inside it; false if some did not return in time), then
+  // Shutdown (pads disarmed, the hook filter and active flag updated).
+  bool Unpublish();
+  void Shutdown();
+  ThreadState* const owner;          // the creating thread's state
+  std::atomic<bool> ended{false};    // ended, but kept (not freed)
+  bool shared = false;               // was ever InterceptAllThreads(true)
+
  private:
   void Insert(const void* key, Registration* reg);
   void WatchClones(const Registration* reg);
@@ -332,9 +373,22 @@ class Session {
   std::size_t unordered_start_ = 0;  // sequence_[0, this) is saturated
   ExpectationBase* last_recorded_ = nullptr;
   std::vector<std::unique_ptr<OutSlotBase>> out_slots_;
-  // Open-addressing hash table, site -> registration.
-  std::vector<std::pair<const void*, Registration*>> table_;
-  std::size_t table_used_ = 0;
+  // Open-addressing hash table, site -> registration, read by the
+  // dispatcher on any thread while the session's thread may insert: a slot's
+  // key is stored after its value, a grown table is published whole, and the
+  // tables it replaced are kept until the session ends.
+  struct Table {
+    explicit Table(std::size_t n) : mask(n - 1), slots(new Slot[n]) {}
+    struct Slot {
+      std::atomic<const void*> key{nullptr};
+      std::atomic<Registration*> reg{nullptr};
+    };
+    std::size_t mask;
+    std::size_t used = 0;
+    std::unique_ptr<Slot[]> slots;
+  };
+  std::atomic<Table*> table_{nullptr};
+  std::vector<std::unique_ptr<Table>> tables_;  // the current one last
   // gcc clones of registered functions (`F.constprop.0`, `F.part.0`): their
   // own hook sites, watched so that a call that bypasses F's mock is told.
   struct CloneWatch {
@@ -345,6 +399,9 @@ class Session {
     bool reported;
   };
   std::vector<CloneWatch> clones_;
+  std::mutex clones_mutex_;                 // other threads read clones_
+  std::atomic<bool> has_clones_{false};
+  bool shut_down_ = false;
 };
 
 void SetAllThreadsSession(Session* s, bool on);

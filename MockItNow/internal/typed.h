@@ -902,6 +902,7 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
   }
 
   static R Handle(Registration* reg, std::remove_reference_t<P>&... p) {
+    PinScope pin(TakePin());  // a call from another thread: held to the end
     GuardScope guard;
     typename E::ArgsRef args(p...);
     Session* s = reg->session;
@@ -927,6 +928,7 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
     ts.current = nullptr;
     ts.no_args = {};
     ts.no_args.reg = reg;
+    ts.no_args.pin = TakePin();  // released by Finish, or here for 0
     try {
       GuardScope guard;
       Session* s = reg->session;
@@ -943,6 +945,8 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
       E* chosen = static_cast<E*>(s->Select(reg, nullptr, &E::PrintArgs));
       if (chosen && chosen->RunsOriginal()) {
         chosen->CountWithoutArgs();
+        PinScope done(ts.no_args.pin);
+        ts.no_args.pin = nullptr;
         return 0;
       }
       ts.no_args.chosen = chosen;
@@ -955,6 +959,7 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
     ThreadState& ts = TS();
     ThreadState::NoArgsCall call = std::move(ts.no_args);
     ts.no_args = {};
+    PinScope pin(call.pin);
     GuardScope guard;
     if (call.error) std::rethrow_exception(call.error);
     if (call.record) return E::RecordResult(call.reg);

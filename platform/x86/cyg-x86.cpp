@@ -221,6 +221,7 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   ThreadState& ts = TS();
   Registration* reg = ts.current;
   if (ts.bypass == reg->entry) {  // call-through: this entry runs the real body
+    PinScope done(TakePin());
     ts.bypass = nullptr;
     ts.current = nullptr;
     return;
@@ -228,6 +229,7 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   void* here = _Unwind_FindEnclosingFunction(ra);
   if (here != reg->entry) {
     // An inlined (or cloned) copy of the function: nothing to return from.
+    PinScope done(TakePin());
     ts.current = nullptr;
     ReportOnce(reg, [&] {
       return "MockItNow: a copy of " + reg->name + " inlined or cloned into the "
@@ -242,6 +244,7 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   w.ra = reinterpret_cast<std::uintptr_t>(ra);
   _Unwind_Backtrace(&Step, &w);
   if (w.state != 2) {
+    PinScope done(TakePin());
     ts.current = nullptr;
     ReportOnce(reg, [&] {
       return "MockItNow: cannot unwind from the hook in " + reg->name +
