@@ -139,6 +139,14 @@ foreach(t IN LISTS MOCKITNOW_TESTS)
                       LIBS ${_libs} ${MOCKITNOW_LIBS_${t}})
 endforeach()
 
+# Issue 13: threads under load (label `stress`): Mockers ending and
+# registering while other threads call, Mockers on several threads at once.
+add_library(mockitnow_cut_stress STATIC cut/stress.cpp)
+target_include_directories(mockitnow_cut_stress PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_test_instrument(mockitnow_cut_stress)
+mockitnow_add_gtest(test_stress SOURCES test_stress.cpp LIBS mockitnow_cut_stress
+                    LABELS stress)
+
 # Patchable entries are tested in every configuration: test_patchable links
 # its own PATCHABLE build of the basic code under test.
 add_library(mockitnow_cut_patchable STATIC cut/basics.cpp cut/callers.cpp)

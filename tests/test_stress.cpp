@@ -1,0 +1,238 @@
+// Issue 13: threads under load (ctest label `stress`). Every test here failed
+// on the code before the fix (crash, hang or bypassed calls); they pin the
+// guarantees stated in README.md, "Threads".
+//
+// Rounds are scaled down by a compile-time constant where each call costs
+// much more (i386 runs under qemu; the sanitizers), never on the plain x86-64
+// legs, and each count stays exact.
+#include <atomic>
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "cut/stress.h"
+#include "test_support.h"
+
+namespace {
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define MOCKITNOW_STRESS_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define MOCKITNOW_STRESS_SANITIZED 1
+#endif
+
+#if defined(__i386__)
+constexpr int kSlow = 10;  // qemu-i386 runs the slow path ~10x slower
+#elif defined(MOCKITNOW_STRESS_SANITIZED)
+constexpr int kSlow = 4;
+#else
+constexpr int kSlow = 1;
+#endif
+
+constexpr int kReal5 = 11;  // Stress::Work(5), for real
+
+// Waits until `done()` or `seconds` have passed; false on timeout.
+template <class Pred>
+bool WaitFor(Pred done, double seconds = 10) {
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(seconds));
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+}  // namespace
+
+// 8 threads, each with Mockers of its own one after another (the supported
+// case): 10 calls in each Mocker, mocked and counted, then 100 outside it,
+// which run for real; 1.1 * 10^6 calls per thread on x86-64, every one
+// checked. The threads spend most of their time outside a Mocker, so the
+// number of live Mockers often falls to 0 while another thread creates one.
+TEST(Stress, EightThreadsWithTheirOwnMockersCountExactly) {
+  constexpr int kThreads = 8;
+  constexpr int kMocked = 10, kReal = 100;
+  const int rounds = 10000 / kSlow;
+  std::atomic<long> bypassed{0}, miscounted{0}, not_real{0}, calls{0};
+  std::vector<std::thread> threads;
+  for (int id = 0; id < kThreads; ++id) {
+    threads.emplace_back([&, id] {
+      long wrong = 0, counted = 0, fake = 0, bad_count = 0;
+      for (int r = 0; r < rounds; ++r) {
+        {
+          MockItNow::Mocker mocker;
+          auto work = REGISTER(Stress::Work).DefaultReturn(-100 - id);
+          for (int i = 0; i < kMocked; ++i)
+            if (Stress::Work(i) != -100 - id) ++wrong;
+          if (work.CallCount() != static_cast<unsigned>(kMocked)) ++bad_count;
+          counted += work.CallCount();
+        }
+        for (int i = 0; i < kReal; ++i)
+          if (Stress::Work(i) != 2 * i + 1) ++fake;
+        counted += kReal;
+      }
+      bypassed += wrong;
+      miscounted += bad_count;
+      not_real += fake;
+      calls += counted;
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(bypassed.load(), 0);
+  EXPECT_EQ(miscounted.load(), 0);
+  EXPECT_EQ(not_real.load(), 0);
+  EXPECT_EQ(calls.load(), static_cast<long>(kThreads) * rounds * (kMocked + kReal));
+  EXPECT_EQ(Stress::Work(5), kReal5);
+}
+
+// The same count through one session shared by 8 threads (InterceptAllThreads).
+TEST(Stress, EightThreadsShareOneInterceptingMockerCountExactly) {
+  constexpr int kThreads = 8;
+  const long calls_per_thread = 1000000 / kSlow;
+  std::atomic<long> wrong{0};
+  {
+    MockItNow::Mocker mocker;
+    auto work = REGISTER(Stress::Work).DefaultReturn(-7);
+    mocker.InterceptAllThreads(true);
+    std::vector<std::thread> threads;
+    for (int id = 0; id < kThreads; ++id) {
+      threads.emplace_back([&] {
+        long w = 0;
+        for (long i = 0; i < calls_per_thread; ++i)
+          if (Stress::Work(static_cast<int>(i)) != -7) ++w;
+        wrong += w;
+      });
+    }
+    for (auto& t : threads) t.join();
+    EXPECT_EQ(wrong.load(), 0);
+    EXPECT_EQ(work.CallCount(), static_cast<unsigned>(kThreads * calls_per_thread));
+  }
+  EXPECT_EQ(Stress::Work(5), kReal5);
+}
+
+// Issue 13's repro: two threads, each creating and ending Mockers as fast as
+// it can, 100000 rounds each (200000 in all on x86-64): no call bypasses the
+// mock of its own thread.
+TEST(Stress, MockersOnTwoThreadsNeverBypass) {
+  const int rounds = 100000 / kSlow;
+  std::atomic<long> bypassed{0};
+  auto body = [&](int id) {
+    long wrong = 0;
+    for (int r = 0; r < rounds; ++r) {
+      MockItNow::Mocker mocker;
+      REGISTER(Stress::Work).DefaultReturn(-100 - id);
+      if (Stress::Work(1) != -100 - id) ++wrong;
+    }
+    bypassed += wrong;
+  };
+  std::thread a(body, 0), b(body, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(bypassed.load(), 0);
+}
+
+// A Mocker with InterceptAllThreads(true) ends while other threads keep
+// calling the mocked function, most of them inside the mock's body: no crash,
+// every call returns either the mock's value or the real one, and a call that
+// starts after the Mocker's end runs the real function (1000 rounds on
+// x86-64, each with new threads: they start after REGISTER, the rule for
+// patchable pads). The memory the
+// Mocker freed is written over at once, so that a call still using it fails.
+TEST(Stress, MockerEndsWhileOtherThreadsCall) {
+  constexpr int kCallers = 2;
+  const int rounds = 1000 / kSlow;
+  long garbage = 0, mocked_after_end = 0, real_after_end = 0, stuck = 0;
+  for (int r = 0; r < rounds; ++r) {
+    auto mocker = std::make_unique<MockItNow::Mocker>();
+    REGISTER(Stress::Work).DefaultInvoke([](int) {
+      for (volatile int i = 0; i < 300; i = i + 1) {
+      }
+      return -1;
+    });
+    mocker->InterceptAllThreads(true);
+    std::atomic<bool> stop{false}, ended{false};
+    std::atomic<int> running{0};
+    std::atomic<long> bad{0}, late{0}, real_after{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kCallers; ++t) {
+      threads.emplace_back([&] {
+        bool counted = false;
+        while (!stop.load(std::memory_order_relaxed)) {
+          const bool after = ended.load();
+          const int v = Stress::Work(5);
+          if (v == -1) {
+            if (!counted) ++running, counted = true;
+            if (after) ++late;
+          } else if (v == kReal5) {
+            if (after) ++real_after;
+          } else {
+            ++bad;
+          }
+        }
+      });
+    }
+    if (!WaitFor([&] { return running.load() == kCallers; })) ++stuck;
+    mocker.reset();  // the other threads are calling Stress::Work
+    ended = true;
+    std::vector<std::unique_ptr<unsigned char[]>> scribble;
+    for (std::size_t size = 16; size <= 4096; size += 16) {
+      scribble.emplace_back(new unsigned char[size]);
+      std::fill_n(scribble.back().get(), size, 0xA5);
+    }
+    stop = true;
+    for (auto& t : threads) t.join();
+    garbage += bad.load();
+    mocked_after_end += late.load();
+    real_after_end += real_after.load();
+  }
+  EXPECT_EQ(garbage, 0);
+  EXPECT_EQ(mocked_after_end, 0);
+  EXPECT_EQ(stuck, 0);
+  EXPECT_GT(real_after_end, 0);  // calls after the end did happen, all real
+  EXPECT_EQ(Stress::Work(5), kReal5);
+}
+
+// REGISTER while threads intercepted by InterceptAllThreads(true) call a
+// function registered before: 100 registrations grow the dispatcher's table
+// twice per round under the callers' lookups; every call stays mocked.
+TEST(Stress, RegisterWhileInterceptedThreadsCall) {
+  constexpr int kCallers = 3;
+  const int rounds = 40 / kSlow;
+  long wrong = 0, wrong_many = 0, stuck = 0;
+  for (int r = 0; r < rounds; ++r) {
+    MockItNow::Mocker mocker;
+    REGISTER(Stress::Work).DefaultReturn(-1);
+    mocker.InterceptAllThreads(true);
+    std::atomic<bool> stop{false};
+    std::atomic<long> bad{0}, calls{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kCallers; ++t) {
+      threads.emplace_back([&] {
+        while (!stop.load(std::memory_order_relaxed)) {
+          if (Stress::Work(5) != -1) ++bad;
+          ++calls;
+        }
+      });
+    }
+    if (!WaitFor([&] { return calls.load() > 0; })) ++stuck;
+    for (int i = 0; i < Stress::kManyCount; ++i)
+      mocker.Register(Stress::kMany[i], "Stress::Many").DefaultReturn(-1000 - i);
+    stop = true;
+    for (auto& t : threads) t.join();
+    for (int i = 0; i < Stress::kManyCount; ++i)
+      if (Stress::kMany[i](1) != -1000 - i) ++wrong_many;
+    wrong += bad.load();
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(wrong_many, 0);
+  EXPECT_EQ(stuck, 0);
+  EXPECT_EQ(Stress::Work(5), kReal5);
+  EXPECT_EQ(Stress::kMany[3](1), 7 + 13);  // Many_13: real again
+}
