@@ -148,10 +148,12 @@ template <class Done>
 bool WaitUntil(Done done, std::chrono::steady_clock::time_point until) {
   for (unsigned spins = 0; !done(); ++spins) {
     if (std::chrono::steady_clock::now() > until) return false;
-    if (spins < 100)
+    // A few yields, then sleep: a waiting thread that keeps a core busy
+    // would keep the call it waits for off it (two cores, threads calling).
+    if (spins < 10)
       std::this_thread::yield();
     else
-      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
   }
   return true;
 }
