@@ -27,7 +27,7 @@ namespace {
 #endif
 
 #if defined(__i386__)
-constexpr int kSlow = 10;  // qemu-i386 runs the slow path ~10x slower
+constexpr int kSlow = 4;  // qemu-i386: the slow path and thread starts cost more
 #elif defined(MOCKITNOW_STRESS_SANITIZED)
 constexpr int kSlow = 4;
 #else
@@ -44,7 +44,7 @@ bool WaitFor(Pred done, double seconds = 10) {
                          std::chrono::duration<double>(seconds));
   while (!done()) {
     if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::yield();
+    std::this_thread::sleep_for(std::chrono::microseconds(20));  // leave the core
   }
   return true;
 }
@@ -52,14 +52,14 @@ bool WaitFor(Pred done, double seconds = 10) {
 }  // namespace
 
 // 8 threads, each with Mockers of its own one after another (the supported
-// case): 10 calls in each Mocker, mocked and counted, then 100 outside it,
-// which run for real; 1.1 * 10^6 calls per thread on x86-64, every one
+// case): a call in each Mocker, mocked and counted, then 20 outside it,
+// which run for real; 1.05 * 10^6 calls per thread on x86-64, every one
 // checked. The threads spend most of their time outside a Mocker, so the
 // number of live Mockers often falls to 0 while another thread creates one.
 TEST(Stress, EightThreadsWithTheirOwnMockersCountExactly) {
   constexpr int kThreads = 8;
-  constexpr int kMocked = 10, kReal = 100;
-  const int rounds = 10000 / kSlow;
+  constexpr int kMocked = 1, kReal = 20;
+  const int rounds = 50000 / kSlow;
   std::atomic<long> bypassed{0}, miscounted{0}, not_real{0}, calls{0};
   std::vector<std::thread> threads;
   for (int id = 0; id < kThreads; ++id) {
@@ -118,10 +118,12 @@ TEST(Stress, EightThreadsShareOneInterceptingMockerCountExactly) {
 }
 
 // Issue 13's repro: two threads, each creating and ending Mockers as fast as
-// it can, 100000 rounds each (200000 in all on x86-64): no call bypasses the
-// mock of its own thread.
+// it can, 200000 rounds each on x86-64: no call bypasses the mock of its own
+// thread. (The race it pins needs both threads running at once: before the
+// fix it failed in about 3 runs of 5 on a loaded 2-core machine; the 8-thread
+// test above catches the same race every time.)
 TEST(Stress, MockersOnTwoThreadsNeverBypass) {
-  const int rounds = 100000 / kSlow;
+  const int rounds = 200000 / kSlow;
   std::atomic<long> bypassed{0};
   auto body = [&](int id) {
     long wrong = 0;
@@ -139,17 +141,46 @@ TEST(Stress, MockersOnTwoThreadsNeverBypass) {
 }
 
 // A Mocker with InterceptAllThreads(true) ends while other threads keep
-// calling the mocked function, most of them inside the mock's body: no crash,
+// calling the mocked function, mostly inside the mock's body: no crash,
 // every call returns either the mock's value or the real one, and a call that
-// starts after the Mocker's end runs the real function (1000 rounds on
-// x86-64, each with new threads: they start after REGISTER, the rule for
-// patchable pads). The memory the
-// Mocker freed is written over at once, so that a call still using it fails.
+// starts after the Mocker's end runs the real function. 1000 rounds on
+// x86-64; the calling threads wait between rounds, so that each REGISTER
+// happens while no thread runs the function (the rule for patchable pads).
+// The memory the Mocker freed is written over at once, so that a call still
+// using it fails.
 TEST(Stress, MockerEndsWhileOtherThreadsCall) {
   constexpr int kCallers = 2;
   const int rounds = 1000 / kSlow;
-  long garbage = 0, mocked_after_end = 0, real_after_end = 0, stuck = 0;
-  for (int r = 0; r < rounds; ++r) {
+  std::atomic<int> go{0}, stop_round{0}, running{0}, parked{0};
+  std::atomic<bool> ended{false}, quit{false};
+  std::atomic<long> bad{0}, late{0}, real_after{0};
+  auto caller = [&] {
+    for (int seen = 0;;) {
+      while (go.load() == seen) {
+        if (quit.load()) return;
+        std::this_thread::yield();
+      }
+      seen = go.load();
+      bool counted = false;
+      while (stop_round.load(std::memory_order_relaxed) != seen) {
+        const bool after = ended.load();
+        const int v = Stress::Work(5);
+        if (v == -1) {
+          if (!counted) ++running, counted = true;
+          if (after) ++late;
+        } else if (v == kReal5) {
+          if (after) ++real_after;
+        } else {
+          ++bad;
+        }
+      }
+      ++parked;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kCallers; ++t) threads.emplace_back(caller);
+  long stuck = 0;
+  for (int r = 1; r <= rounds; ++r) {
     auto mocker = std::make_unique<MockItNow::Mocker>();
     REGISTER(Stress::Work).DefaultInvoke([](int) {
       for (volatile int i = 0; i < 300; i = i + 1) {
@@ -157,45 +188,26 @@ TEST(Stress, MockerEndsWhileOtherThreadsCall) {
       return -1;
     });
     mocker->InterceptAllThreads(true);
-    std::atomic<bool> stop{false}, ended{false};
-    std::atomic<int> running{0};
-    std::atomic<long> bad{0}, late{0}, real_after{0};
-    std::vector<std::thread> threads;
-    for (int t = 0; t < kCallers; ++t) {
-      threads.emplace_back([&] {
-        bool counted = false;
-        while (!stop.load(std::memory_order_relaxed)) {
-          const bool after = ended.load();
-          const int v = Stress::Work(5);
-          if (v == -1) {
-            if (!counted) ++running, counted = true;
-            if (after) ++late;
-          } else if (v == kReal5) {
-            if (after) ++real_after;
-          } else {
-            ++bad;
-          }
-        }
-      });
-    }
+    running = 0;
+    ended = false;
+    go = r;  // the callers start calling
     if (!WaitFor([&] { return running.load() == kCallers; })) ++stuck;
-    mocker.reset();  // the other threads are calling Stress::Work
+    mocker.reset();  // while they call Stress::Work
     ended = true;
     std::vector<std::unique_ptr<unsigned char[]>> scribble;
-    for (std::size_t size = 16; size <= 4096; size += 16) {
+    for (std::size_t size = 16; size <= 1040; size += 16) {  // 34 KB: no heap trim
       scribble.emplace_back(new unsigned char[size]);
       std::fill_n(scribble.back().get(), size, 0xA5);
     }
-    stop = true;
-    for (auto& t : threads) t.join();
-    garbage += bad.load();
-    mocked_after_end += late.load();
-    real_after_end += real_after.load();
+    stop_round = r;
+    if (!WaitFor([&] { return parked.load() == kCallers * r; })) ++stuck;
   }
-  EXPECT_EQ(garbage, 0);
-  EXPECT_EQ(mocked_after_end, 0);
+  quit = true;
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(bad.load(), 0);
+  EXPECT_EQ(late.load(), 0);
   EXPECT_EQ(stuck, 0);
-  EXPECT_GT(real_after_end, 0);  // calls after the end did happen, all real
+  EXPECT_GT(real_after.load(), 0);  // calls after the end did happen, all real
   EXPECT_EQ(Stress::Work(5), kReal5);
 }
 
