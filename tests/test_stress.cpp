@@ -144,63 +144,60 @@ TEST(Stress, MockersOnTwoThreadsNeverBypass) {
 // calling the mocked function, mostly inside the mock's body: no crash,
 // every call returns either the mock's value or the real one, and a call that
 // starts after the Mocker's end runs the real function. 1000 rounds on
-// x86-64; the calling threads wait between rounds, so that each REGISTER
-// happens while no thread runs the function (the rule for patchable pads).
-// The memory the Mocker freed is written over at once, so that a call still
-// using it fails.
+// x86-64. The rounds mock two functions in turn, and a round starts only
+// when every calling thread has made a mocked call in the round before: so
+// no thread can still be in the function a REGISTER patches (the rule for
+// patchable pads). The memory the Mocker freed is written over at once, so
+// that a call still using it fails.
 TEST(Stress, MockerEndsWhileOtherThreadsCall) {
   constexpr int kCallers = 2;
   const int rounds = 1000 / kSlow;
-  std::atomic<int> go{0}, stop_round{0}, running{0}, parked{0};
-  std::atomic<bool> ended{false}, quit{false};
+  Stress::ManyFn const fns[2] = {&Stress::Work, Stress::kMany[0]};
+  const int reals[2] = {kReal5, 5 * 7 + 10};  // Work(5), Many_10(5)
+  std::atomic<int> go{0}, ended_round{0}, in_round{0};  // in_round: a bit a caller
+  std::atomic<bool> quit{false};
   std::atomic<long> bad{0}, late{0}, real_after{0};
-  auto caller = [&] {
-    for (int seen = 0;;) {
-      while (go.load() == seen) {
-        if (quit.load()) return;
+  auto caller = [&](int id) {
+    while (!quit.load(std::memory_order_relaxed)) {
+      const int r = go.load();
+      if (r == 0) {
         std::this_thread::yield();
+        continue;
       }
-      seen = go.load();
-      bool counted = false;
-      while (stop_round.load(std::memory_order_relaxed) != seen) {
-        const bool after = ended.load();
-        const int v = Stress::Work(5);
-        if (v == -1) {
-          if (!counted) ++running, counted = true;
-          if (after) ++late;
-        } else if (v == kReal5) {
-          if (after) ++real_after;
-        } else {
-          ++bad;
-        }
+      const bool after = ended_round.load() == r;
+      const int v = fns[r & 1](5);
+      if (v == -1) {
+        if (after) ++late;
+        if (go.load() == r) in_round.fetch_or(1 << id);
+      } else if (v == reals[r & 1]) {
+        if (after) ++real_after;
+      } else if (v != reals[(r + 1) & 1]) {  // a stale round's function, for real
+        ++bad;
       }
-      ++parked;
     }
   };
   std::vector<std::thread> threads;
-  for (int t = 0; t < kCallers; ++t) threads.emplace_back(caller);
+  for (int t = 0; t < kCallers; ++t) threads.emplace_back(caller, t);
   long stuck = 0;
   for (int r = 1; r <= rounds; ++r) {
     auto mocker = std::make_unique<MockItNow::Mocker>();
-    REGISTER(Stress::Work).DefaultInvoke([](int) {
-      for (volatile int i = 0; i < 300; i = i + 1) {
-      }
-      return -1;
-    });
+    mocker->Register(fns[r & 1], "Stress::Work or Stress::Many_10")
+        .DefaultInvoke([](int) {
+          for (volatile int i = 0; i < 300; i = i + 1) {
+          }
+          return -1;
+        });
     mocker->InterceptAllThreads(true);
-    running = 0;
-    ended = false;
-    go = r;  // the callers start calling
-    if (!WaitFor([&] { return running.load() == kCallers; })) ++stuck;
-    mocker.reset();  // while they call Stress::Work
-    ended = true;
+    in_round = 0;
+    go = r;  // the callers move to fns[r & 1]
+    if (!WaitFor([&] { return in_round.load() == (1 << kCallers) - 1; })) ++stuck;
+    mocker.reset();  // while they call it
+    ended_round = r;
     std::vector<std::unique_ptr<unsigned char[]>> scribble;
     for (std::size_t size = 16; size <= 1040; size += 16) {  // 34 KB: no heap trim
       scribble.emplace_back(new unsigned char[size]);
       std::fill_n(scribble.back().get(), size, 0xA5);
     }
-    stop_round = r;
-    if (!WaitFor([&] { return parked.load() == kCallers * r; })) ++stuck;
   }
   quit = true;
   for (auto& t : threads) t.join();
