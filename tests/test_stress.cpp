@@ -1,0 +1,247 @@
+// Issue 13: threads under load (ctest label `stress`). Every test here failed
+// on the code before the fix (crash, hang or bypassed calls); they pin the
+// guarantees stated in README.md, "Threads".
+//
+// Rounds are scaled down by a compile-time constant where each call costs
+// much more (i386 runs under qemu; the sanitizers), never on the plain x86-64
+// legs, and each count stays exact.
+#include <atomic>
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "cut/stress.h"
+#include "test_support.h"
+
+namespace {
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define MOCKITNOW_STRESS_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define MOCKITNOW_STRESS_SANITIZED 1
+#endif
+
+#if defined(__i386__)
+constexpr int kSlow = 4;  // qemu-i386: the slow path and thread starts cost more
+#elif defined(MOCKITNOW_STRESS_SANITIZED)
+constexpr int kSlow = 4;
+#else
+constexpr int kSlow = 1;
+#endif
+
+constexpr int kReal5 = 11;  // Stress::Work(5), for real
+
+// Waits until `done()` or `seconds` have passed; false on timeout.
+template <class Pred>
+bool WaitFor(Pred done, double seconds = 10) {
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(seconds));
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(20));  // leave the core
+  }
+  return true;
+}
+
+}  // namespace
+
+// 8 threads, each with Mockers of its own one after another (the supported
+// case): a call in each Mocker, mocked and counted, then 20 outside it,
+// which run for real; 1.05 * 10^6 calls per thread on x86-64, every one
+// checked. The threads spend most of their time outside a Mocker, so the
+// number of live Mockers often falls to 0 while another thread creates one.
+TEST(Stress, EightThreadsWithTheirOwnMockersCountExactly) {
+  constexpr int kThreads = 8;
+  constexpr int kMocked = 1, kReal = 20;
+  const int rounds = 50000 / kSlow;
+  std::atomic<long> bypassed{0}, miscounted{0}, not_real{0}, calls{0};
+  std::vector<std::thread> threads;
+  for (int id = 0; id < kThreads; ++id) {
+    threads.emplace_back([&, id] {
+      long wrong = 0, counted = 0, fake = 0, bad_count = 0;
+      for (int r = 0; r < rounds; ++r) {
+        {
+          MockItNow::Mocker mocker;
+          auto work = REGISTER(Stress::Work).DefaultReturn(-100 - id);
+          for (int i = 0; i < kMocked; ++i)
+            if (Stress::Work(i) != -100 - id) ++wrong;
+          if (work.CallCount() != static_cast<unsigned>(kMocked)) ++bad_count;
+          counted += work.CallCount();
+        }
+        for (int i = 0; i < kReal; ++i)
+          if (Stress::Work(i) != 2 * i + 1) ++fake;
+        counted += kReal;
+      }
+      bypassed += wrong;
+      miscounted += bad_count;
+      not_real += fake;
+      calls += counted;
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(bypassed.load(), 0);
+  EXPECT_EQ(miscounted.load(), 0);
+  EXPECT_EQ(not_real.load(), 0);
+  EXPECT_EQ(calls.load(), static_cast<long>(kThreads) * rounds * (kMocked + kReal));
+  EXPECT_EQ(Stress::Work(5), kReal5);
+}
+
+// The same count through one session shared by 8 threads (InterceptAllThreads).
+TEST(Stress, EightThreadsShareOneInterceptingMockerCountExactly) {
+  constexpr int kThreads = 8;
+  const long calls_per_thread = 1000000 / kSlow;
+  std::atomic<long> wrong{0};
+  {
+    MockItNow::Mocker mocker;
+    auto work = REGISTER(Stress::Work).DefaultReturn(-7);
+    mocker.InterceptAllThreads(true);
+    std::vector<std::thread> threads;
+    for (int id = 0; id < kThreads; ++id) {
+      threads.emplace_back([&] {
+        long w = 0;
+        for (long i = 0; i < calls_per_thread; ++i)
+          if (Stress::Work(static_cast<int>(i)) != -7) ++w;
+        wrong += w;
+      });
+    }
+    for (auto& t : threads) t.join();
+    EXPECT_EQ(wrong.load(), 0);
+    EXPECT_EQ(work.CallCount(), static_cast<unsigned>(kThreads * calls_per_thread));
+  }
+  EXPECT_EQ(Stress::Work(5), kReal5);
+}
+
+// Issue 13's repro: two threads, each creating and ending Mockers as fast as
+// it can, 200000 rounds each on x86-64: no call bypasses the mock of its own
+// thread. (The race it pins needs both threads running at once: before the
+// fix it failed in about 3 runs of 5 on a loaded 2-core machine; the 8-thread
+// test above catches the same race every time.)
+TEST(Stress, MockersOnTwoThreadsNeverBypass) {
+  const int rounds = 200000 / kSlow;
+  std::atomic<long> bypassed{0};
+  auto body = [&](int id) {
+    long wrong = 0;
+    for (int r = 0; r < rounds; ++r) {
+      MockItNow::Mocker mocker;
+      REGISTER(Stress::Work).DefaultReturn(-100 - id);
+      if (Stress::Work(1) != -100 - id) ++wrong;
+    }
+    bypassed += wrong;
+  };
+  std::thread a(body, 0), b(body, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(bypassed.load(), 0);
+}
+
+// A Mocker with InterceptAllThreads(true) ends while other threads keep
+// calling the mocked function, mostly inside the mock's body: no crash,
+// every call returns either the mock's value or the real one, and a call that
+// starts after the Mocker's end runs the real function. 1000 rounds on
+// x86-64. The rounds mock two functions in turn, and a round starts only
+// when every calling thread has made a mocked call in the round before: so
+// no thread can still be in the function a REGISTER patches (the rule for
+// patchable pads). The memory the Mocker freed is written over at once, so
+// that a call still using it fails.
+TEST(Stress, MockerEndsWhileOtherThreadsCall) {
+  constexpr int kCallers = 2;
+  const int rounds = 1000 / kSlow;
+  Stress::ManyFn const fns[2] = {&Stress::Work, Stress::kMany[0]};
+  const int reals[2] = {kReal5, 5 * 7 + 10};  // Work(5), Many_10(5)
+  std::atomic<int> go{0}, ended_round{0}, in_round{0};  // in_round: a bit a caller
+  std::atomic<bool> quit{false};
+  std::atomic<long> bad{0}, late{0}, real_after{0};
+  auto caller = [&](int id) {
+    while (!quit.load(std::memory_order_relaxed)) {
+      const int r = go.load();
+      if (r == 0) {
+        std::this_thread::yield();
+        continue;
+      }
+      const bool after = ended_round.load() == r;
+      const int v = fns[r & 1](5);
+      if (v == -1) {
+        if (after) ++late;
+        if (go.load() == r) in_round.fetch_or(1 << id);
+      } else if (v == reals[r & 1]) {
+        if (after) ++real_after;
+      } else if (v != reals[(r + 1) & 1]) {  // a stale round's function, for real
+        ++bad;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kCallers; ++t) threads.emplace_back(caller, t);
+  long stuck = 0;
+  for (int r = 1; r <= rounds; ++r) {
+    auto mocker = std::make_unique<MockItNow::Mocker>();
+    mocker->Register(fns[r & 1], "Stress::Work or Stress::Many_10")
+        .DefaultInvoke([](int) {
+          for (volatile int i = 0; i < 300; i = i + 1) {
+          }
+          return -1;
+        });
+    mocker->InterceptAllThreads(true);
+    in_round = 0;
+    go = r;  // the callers move to fns[r & 1]
+    if (!WaitFor([&] { return in_round.load() == (1 << kCallers) - 1; })) ++stuck;
+    mocker.reset();  // while they call it
+    ended_round = r;
+    std::vector<std::unique_ptr<unsigned char[]>> scribble;
+    for (std::size_t size = 16; size <= 1040; size += 16) {  // 34 KB: no heap trim
+      scribble.emplace_back(new unsigned char[size]);
+      std::fill_n(scribble.back().get(), size, 0xA5);
+    }
+  }
+  quit = true;
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(bad.load(), 0);
+  EXPECT_EQ(late.load(), 0);
+  EXPECT_EQ(stuck, 0);
+  EXPECT_GT(real_after.load(), 0);  // calls after the end did happen, all real
+  EXPECT_EQ(Stress::Work(5), kReal5);
+}
+
+// REGISTER while threads intercepted by InterceptAllThreads(true) call a
+// function registered before: 100 registrations grow the dispatcher's table
+// twice per round under the callers' lookups; every call stays mocked.
+TEST(Stress, RegisterWhileInterceptedThreadsCall) {
+  constexpr int kCallers = 3;
+  const int rounds = 40 / kSlow;
+  long wrong = 0, wrong_many = 0, stuck = 0;
+  for (int r = 0; r < rounds; ++r) {
+    MockItNow::Mocker mocker;
+    REGISTER(Stress::Work).DefaultReturn(-1);
+    mocker.InterceptAllThreads(true);
+    std::atomic<bool> stop{false};
+    std::atomic<long> bad{0}, calls{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kCallers; ++t) {
+      threads.emplace_back([&] {
+        while (!stop.load(std::memory_order_relaxed)) {
+          if (Stress::Work(5) != -1) ++bad;
+          ++calls;
+        }
+      });
+    }
+    if (!WaitFor([&] { return calls.load() > 0; })) ++stuck;
+    for (int i = 0; i < Stress::kManyCount; ++i)
+      mocker.Register(Stress::kMany[i], "Stress::Many").DefaultReturn(-1000 - i);
+    stop = true;
+    for (auto& t : threads) t.join();
+    for (int i = 0; i < Stress::kManyCount; ++i)
+      if (Stress::kMany[i](1) != -1000 - i) ++wrong_many;
+    wrong += bad.load();
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(wrong_many, 0);
+  EXPECT_EQ(stuck, 0);
+  EXPECT_EQ(Stress::Work(5), kReal5);
+  EXPECT_EQ(Stress::kMany[3](1), 7 + 13);  // Many_13: real again
+}
