@@ -33,24 +33,49 @@ elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
     ${_mockitnow_platform}/x86/cyg-x86.cpp
     ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-${MOCKITNOW_ABI}.S
     ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-dwarf-${MOCKITNOW_ABI}.cpp)
-  if(MOCKITNOW_ABI STREQUAL "x86_64-sysv")
-    # The hook reads x86-64 arguments through the DWARF locations (libdw).
-    find_path(MOCKITNOW_LIBDW_INCLUDE elfutils/libdwfl.h)
-    find_library(MOCKITNOW_LIBDW dw)
-    if(NOT MOCKITNOW_LIBDW_INCLUDE OR NOT MOCKITNOW_LIBDW)
-      message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND=instrument-functions on x86-64 "
-                          "needs libdw (elfutils) to read arguments: install libdw-dev "
-                          "(Debian/Ubuntu: apt-get install libdw-dev)")
-    endif()
-    # Built against the found library, installed naming it (-ldw), so the
-    # exported target works where libdw-dev lives elsewhere.
-    set(MOCKITNOW_PLATFORM_LIBS
-      $<BUILD_INTERFACE:${MOCKITNOW_LIBDW}> $<INSTALL_INTERFACE:dw>)
-  endif()
 else()
   message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND must be fentry or "
                       "instrument-functions, not '${MOCKITNOW_BACKEND}'")
 endif()
 # Symbols and compiler clones, per object format (ELF on every port so far).
 list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/symbols-elf.cpp)
+
+# libdw (elfutils) reads the debug information: where registered functions
+# were inlined (every ELF build), and where the instrument-functions hook
+# finds x86-64 arguments. Linked only if it links for this target: the
+# x86-64 libdw-dev of an x86-64 host is no use to an -m32 build.
+find_path(MOCKITNOW_LIBDW_INCLUDE elfutils/libdwfl.h)
+find_library(MOCKITNOW_LIBDW dw)
+set(_mockitnow_libdw_ok OFF)
+if(MOCKITNOW_LIBDW_INCLUDE AND MOCKITNOW_LIBDW)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_INCLUDES ${MOCKITNOW_LIBDW_INCLUDE})
+  set(CMAKE_REQUIRED_LIBRARIES ${MOCKITNOW_LIBDW})
+  check_cxx_source_compiles("#include <elfutils/libdwfl.h>
+    int main() { return dwfl_begin(nullptr) != nullptr; }" MOCKITNOW_LIBDW_LINKS)
+  unset(CMAKE_REQUIRED_INCLUDES)
+  unset(CMAKE_REQUIRED_LIBRARIES)
+  set(_mockitnow_libdw_ok ${MOCKITNOW_LIBDW_LINKS})
+endif()
+if(_mockitnow_libdw_ok)
+  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/inlined-dwarf-elf.cpp)
+  # Built against the found library, installed naming it (-ldw), so the
+  # exported target works where libdw-dev lives elsewhere.
+  set(MOCKITNOW_PLATFORM_LIBS
+    $<BUILD_INTERFACE:${MOCKITNOW_LIBDW}> $<INSTALL_INTERFACE:dw>)
+  set(MOCKITNOW_HAS_LIBDW ON)
+elseif(CMAKE_SIZEOF_VOID_P EQUAL 8)
+  # The x86-64 argument reader cannot do without it, and a 64-bit host has
+  # no reason to lack it: required.
+  message(FATAL_ERROR "MockItNow needs libdw (elfutils) to read debug information "
+                      "(inlined copies of mocked functions; the instrument-functions "
+                      "backend's arguments): install libdw-dev "
+                      "(Debian/Ubuntu: apt-get install libdw-dev)")
+else()
+  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/inlined-none-elf.cpp)
+  set(MOCKITNOW_HAS_LIBDW OFF)
+  message(STATUS "MockItNow: no libdw for this ${CMAKE_SIZEOF_VOID_P}-byte target "
+                 "(libdw-dev for it): inlined copies of registered functions are not "
+                 "looked for")
+endif()
 message(STATUS "MockItNow: port ${MOCKITNOW_ABI}, backend ${MOCKITNOW_BACKEND}")

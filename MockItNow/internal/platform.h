@@ -20,7 +20,10 @@
 //      (reference-counted; the NOPs return when the last user disarms).
 //   5. `RefuseSignature()`: why the backend cannot mock a signature, or "".
 // Per object-file format (platform/elf/): `LookupCodeSymbol()`, the symbol
-// at a function's entry and the compiler's clones of it.
+// at a function's entry and the compiler's clones of it; and
+// `FindInlinedCopies()`, the callers it was inlined into, from the debug
+// information (platform/elf/inlined-dwarf-elf.cpp with libdw, or
+// inlined-none-elf.cpp where the build has no libdw for the target).
 // The instrument-functions backend (platform/x86/cyg-x86.cpp) replaces 1, 3
 // and 5: its hook runs after the prologue, keys registrations by the
 // function's entry (site == entry) and call-through sets a one-shot bypass.
@@ -101,6 +104,26 @@ struct CodeSymbol {
 // Implemented by platform/<object format>: false if no symbol starts at
 // `fn` (stripped binary, or not a function entry).
 bool LookupCodeSymbol(const void* fn, CodeSymbol* out);
+
+// A copy of a function the compiler inlined into a caller: calls there never
+// reach the hook, so they run the real code whatever is mocked.
+struct InlinedCopy {
+  std::string caller;  // the function it was inlined into: "Api(char const*)"
+  std::string file;    // the call's source file (base name) and line
+  int line = 0;
+};
+struct InlinedCopies {
+  // False: the debug information that would show them is missing (the
+  // module or the function's translation unit has none, or this build has
+  // no DWARF reader); `why` says which.
+  bool checked = false;
+  std::string why;
+  std::vector<InlinedCopy> copies;
+};
+// Implemented by platform/<object format>: the inlined copies of the
+// function starting at `entry`, in every loaded module with debug
+// information (each module is read once per process).
+void FindInlinedCopies(const void* entry, InlinedCopies* out);
 
 // Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
 void PlatformInit();

@@ -1,0 +1,16 @@
+// FindInlinedCopies() for builds without a DWARF reader for the target (no
+// libdw for it, e.g. i386 on a host with only the x86-64 libdw-dev): the
+// inlined copies of a registered function cannot be looked for, and
+// registration says so once (a note, not a failure).
+#include "MockItNow/internal/platform.h"
+
+namespace MockItNow {
+namespace internal {
+
+void FindInlinedCopies(const void*, InlinedCopies* out) {
+  *out = InlinedCopies();
+  out->why = "MockItNow was built without libdw for this target";
+}
+
+}  // namespace internal
+}  // namespace MockItNow
