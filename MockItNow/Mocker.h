@@ -351,6 +351,10 @@ class Mocker {
   // By default only the creating thread is intercepted; this extends it to
   // every thread (register everything before other threads start).
   void InterceptAllThreads(bool all);
+  // A registered function the compiler inlined into a caller is reported at
+  // its REGISTER as a warning (stderr); true makes it a usage failure there.
+  // Set it before registering.
+  void FailOnInlinedCopies(bool fail) { s_->fail_on_inlined_copies = fail; }
   // Verifies now instead of at the end of REPLAY / destruction.
   void Verify() { s_->Verify(); }
 

@@ -520,7 +520,50 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   }
   regs_.push_back(std::move(reg));
   WatchClones(raw);
+  CheckInlinedCopies(raw);
   return raw;
+}
+
+// Calls the compiler inlined never reach the hook, so they would run the
+// real code silently: said once per registration, from the debug
+// information (platform.h: FindInlinedCopies). A warning by default, since
+// the test may never exercise those callers; FailOnInlinedCopies(true)
+// makes it a usage failure at the REGISTER line.
+void Session::CheckInlinedCopies(Registration* reg) {
+  InlinedCopies found;
+  FindInlinedCopies(reg->entry, &found);
+  if (!found.checked) {
+    static std::atomic<bool> noted{false};
+    if (!noted.exchange(true)) {
+      std::fprintf(stderr,
+                   "%s:%d: MockItNow note: inlined copies of %s (and of any function "
+                   "registered later in this process without debug information) could "
+                   "not be checked: %s; build the code under test with -g "
+                   "(mockitnow_instrument adds it)\n",
+                   reg->loc.file.c_str(), reg->loc.line, reg->name.c_str(),
+                   found.why.c_str());
+      std::fflush(stderr);
+    }
+    return;
+  }
+  if (found.copies.empty()) return;
+  const InlinedCopy& first = found.copies.front();
+  std::string hint = "MockItNow: `" + reg->name + "` is inlined into `" + first.caller +
+                     "` at " + (first.file.empty() ? "?" : first.file) + ":" +
+                     std::to_string(first.line);
+  if (found.copies.size() > 1)
+    hint += " (and " + std::to_string(found.copies.size() - 1) + " more place" +
+              (found.copies.size() > 2 ? "s)" : ")");
+  hint += ": calls there run the real code. Keep it out of line (mockitnow_instrument's "
+          "default inlining policy, without KEEP_INLINING), or mark it MOCKITNOW_MOCKABLE";
+  reg->inlined_hint = hint;
+  if (fail_on_inlined_copies) {
+    ReportUsage(hint, reg->loc.file.c_str(), reg->loc.line);
+  } else {
+    std::fprintf(stderr, "%s:%d: MockItNow warning\n%s\n", reg->loc.file.c_str(),
+                 reg->loc.line, hint.c_str());
+    std::fflush(stderr);
+  }
 }
 
 void Session::AddRecorded(std::unique_ptr<ExpectationBase> e) {
@@ -682,6 +725,7 @@ void Session::Verify() {
       << "  Expected: " << e->DescribeExpected() << "  (recorded at " << e->Where() << ")\n"
       << "  Called " << e->count << " time(s), expected "
       << (e->min == e->max ? "" : "at least ") << e->min;
+    if (!e->reg()->inlined_hint.empty()) m << "\n  " << e->reg()->inlined_hint;
     ++failures;
     GetReporter()->ReportFailure(
         {Failure::Kind::kMissingCall, m.str(), e->loc().file, e->loc().line});

@@ -73,6 +73,10 @@ struct Registration {
   // Why this function's arguments were not read (empty: the generic reason).
   std::string args_unread;
   bool backend_reported = false;       // a backend warning was given once
+  // Non-empty: the compiler inlined copies of this function into callers,
+  // whose calls bypass the mock; said at registration and repeated in its
+  // "Missing call" failures, where it is the likely reason.
+  std::string inlined_hint;
 };
 
 // How the typed layer wants one parameter (`this` included) handed over by a
@@ -310,6 +314,7 @@ class Session {
   Phase phase = Phase::kSetup;
   bool ordered = true;
   bool intercept_all_threads = false;
+  bool fail_on_inlined_copies = false;  // inlined copies: usage failure, not a warning
   SourceLoc loc;
   SourceLoc phase_loc;
   int record_counter = 0;
@@ -322,6 +327,7 @@ class Session {
  private:
   void Insert(const void* key, Registration* reg);
   void WatchClones(const Registration* reg);
+  void CheckInlinedCopies(Registration* reg);
   ExpectationBase* Default(Registration* reg);
 
   std::vector<std::unique_ptr<Registration>> regs_;
