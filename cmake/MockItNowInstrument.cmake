@@ -25,6 +25,9 @@
 # hook and the end of the Mocker restores the NOPs (docs/performance.md has
 # the threading rule).
 #
+# Debug information: -g unless the build already asks for some, so that
+# registration can report where a mocked function was inlined anyway.
+#
 # The flags are compile-only on purpose: linking with -pg would pull in
 # gcrt1.o and write gmon.out. Link-time optimisation is switched off for the
 # target because it lets callers see through the functions a test mocks.
@@ -46,8 +49,19 @@ function(mockitnow_instrument target)
   # Flags are chosen per language from that language's compiler, so a C-only
   # project (no C++ compiler) and a mixed C/C++ one both get the right ones.
   set(_ids)
+  set(_debug_langs)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _config)
+  get_target_property(_own_options ${target} COMPILE_OPTIONS)
   foreach(_lang C CXX)
     if(CMAKE_${_lang}_COMPILER_ID)
+      # Debug information shows where the compiler inlined a mocked function
+      # (registration reports it): -g where the build has no -g of its own
+      # (never a second -g, which would lower -g3). -g1 is not enough: gcc
+      # -g1 leaves out some inlined copies, clang -g1 their linkage names.
+      if(NOT " ${CMAKE_${_lang}_FLAGS} ${CMAKE_${_lang}_FLAGS_${_config}} ${_own_options}"
+         MATCHES "[ ;]-g")
+        list(APPEND _debug_langs ${_lang})
+      endif()
       if(NOT CMAKE_${_lang}_COMPILER_ID MATCHES "^(GNU|Clang)$")
         message(FATAL_ERROR "mockitnow_instrument: the ${_lang} compiler "
                             "${CMAKE_${_lang}_COMPILER_ID} is not supported "
@@ -101,6 +115,10 @@ function(mockitnow_instrument target)
     # gcc: "-mfentry isn't supported for 32-bit in combination with -fpic".
     list(APPEND _gnu_flags -fno-pie -fno-pic)
     set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE OFF)
+  endif()
+  if(_debug_langs)
+    string(REPLACE ";" "," _debug_langs "${_debug_langs}")
+    target_compile_options(${target} ${_scope} $<$<COMPILE_LANGUAGE:${_debug_langs}>:-g>)
   endif()
   target_compile_options(${target} ${_scope}
     $<$<COMPILE_LANGUAGE:C,CXX>:${_flags}>
