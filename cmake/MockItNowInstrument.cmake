@@ -57,7 +57,9 @@ function(mockitnow_instrument target)
       # Debug information shows where the compiler inlined a mocked function
       # (registration reports it): -g where the build has no -g of its own
       # (never a second -g, which would lower -g3). -g1 is not enough: gcc
-      # -g1 leaves out some inlined copies, clang -g1 their linkage names.
+      # -g1 leaves out an inlined copy folded into its caller's arithmetic,
+      # clang -g1 every linkage name (no parameter types in the caller's
+      # name, no matching of an `inline` function's copies across files).
       if(NOT " ${CMAKE_${_lang}_FLAGS} ${CMAKE_${_lang}_FLAGS_${_config}} ${_own_options}"
          MATCHES "[ ;]-g")
         list(APPEND _debug_langs ${_lang})
