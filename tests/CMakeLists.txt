@@ -70,6 +70,7 @@ set(MOCKITNOW_TESTS
   amalgam
   opaque
   overloads
+  inlined
 )
 if(CMAKE_SIZEOF_VOID_P EQUAL 4)
   list(APPEND MOCKITNOW_TESTS i386_conventions)
@@ -124,6 +125,17 @@ set(MOCKITNOW_CUT_threads cut/threads.cpp cut/threads_callers.cpp)
 # One-file library, C++ and C: helpers and their callers in the same file,
 # under mockitnow_instrument()'s default inlining policy.
 set(MOCKITNOW_CUT_amalgam cut/amalgam.cpp cut/amalgam_c.c)
+# Issue 11: inlined copies of a registered function are reported. Built
+# KEEP_INLINING so an optimising compiler inlines the small helper into its
+# same-file caller: inlined.cpp at the build type's level, inlined_o2.cpp
+# always at -O2 (so the -O0 legs see an inlined copy too).
+add_library(mockitnow_cut_inlined_o2 STATIC cut/inlined_o2.cpp)
+target_include_directories(mockitnow_cut_inlined_o2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_test_instrument(mockitnow_cut_inlined_o2 KEEP_INLINING)
+target_compile_options(mockitnow_cut_inlined_o2 PRIVATE -O2)
+set(MOCKITNOW_KEEP_INLINING_inlined ON)
+set(MOCKITNOW_CUT_inlined cut/inlined.cpp)
+set(MOCKITNOW_LIBS_inlined mockitnow_cut_inlined_o2)
 set(MOCKITNOW_SRCS_multi_tu test_multi_tu_b.cpp)
 set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
 
@@ -132,12 +144,19 @@ foreach(t IN LISTS MOCKITNOW_TESTS)
   if(MOCKITNOW_CUT_${t})
     add_library(mockitnow_cut_${t} STATIC ${MOCKITNOW_CUT_${t}})
     target_include_directories(mockitnow_cut_${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-    mockitnow_test_instrument(mockitnow_cut_${t})
+    set(_keep)
+    if(MOCKITNOW_KEEP_INLINING_${t})
+      set(_keep KEEP_INLINING)
+    endif()
+    mockitnow_test_instrument(mockitnow_cut_${t} ${_keep})
     list(APPEND _libs mockitnow_cut_${t})
   endif()
   mockitnow_add_gtest(test_${t} SOURCES test_${t}.cpp ${MOCKITNOW_SRCS_${t}}
                       LIBS ${_libs} ${MOCKITNOW_LIBS_${t}})
 endforeach()
+# 1: MockItNow looks for inlined copies (it has libdw for this target).
+target_compile_definitions(test_inlined PRIVATE
+  MOCKITNOW_TEST_HAS_LIBDW=$<BOOL:${MOCKITNOW_HAS_LIBDW}>)
 
 # Patchable entries are tested in every configuration: test_patchable links
 # its own PATCHABLE build of the basic code under test.

@@ -35,3 +35,6 @@ if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
 else()
   target_compile_definitions(test_cyg_backend PRIVATE MOCKITNOW_TEST_CYG=0)
 endif()
+# 1: MockItNow looks for inlined copies (it has libdw for this target).
+target_compile_definitions(test_cyg_backend PRIVATE
+  MOCKITNOW_TEST_HAS_LIBDW=$<BOOL:${MOCKITNOW_HAS_LIBDW}>)

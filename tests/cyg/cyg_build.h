@@ -16,6 +16,8 @@ constexpr bool kDwarfArgs = false;
 #else
 constexpr bool kDwarfArgs = true;
 #endif
+// Inlined copies of registered functions are looked for (libdw for the target).
+constexpr bool kInlinedCopiesChecked = MOCKITNOW_TEST_HAS_LIBDW;
 constexpr bool kArgsReadable = !kCyg || sizeof(void*) == 4 || kDwarfArgs;
 // What the compilers' -O2 DWARF leaves out after the hook call (x86-64).
 #if defined(__clang__)

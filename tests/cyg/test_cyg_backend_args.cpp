@@ -333,6 +333,31 @@ TEST(CygIdentify, InlinedCopyIsReportedNotMocked) {
   }
 }
 
+// Registration finds the inlined copy in the debug information and says so
+// before anything runs, on both backends (issue 11).
+TEST(CygIdentify, InlinedCopyIsReportedAtRegistration) {
+  if (!kInlinedCopiesChecked) GTEST_SKIP() << "no libdw for this target";
+  const std::string hint =
+      "MockItNow: `Cyg::Doubled(int)` is inlined into `CygCallers::DoubledInline(int)` at "
+      "cyg_cut.cpp:71: calls there run the real code.";
+  {
+    MockItNow::Mocker mocker;
+    testing::internal::CaptureStderr();
+    REGISTER(Cyg::Doubled);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_TRUE(Contains(err, "MockItNow warning\n" + hint)) << err;
+  }
+  CollectFailures failures;
+  {
+    MockItNow::Mocker mocker;
+    mocker.FailOnInlinedCopies(true);
+    REGISTER(Cyg::Doubled);
+  }
+  ASSERT_EQ(failures.failures.size(), 1u) << failures.All();
+  EXPECT_EQ(failures.failures[0].kind, Kind::kUsage);
+  EXPECT_TRUE(Contains(failures.failures[0].message, hint)) << failures.All();
+}
+
 // ---- code under test in a shared library ---------------------------------------
 // The library's hook calls go through its PLT to the executable's hook;
 // registration follows the executable's PLT entry for `&CygShared::Scale`.
