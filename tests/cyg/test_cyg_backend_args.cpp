@@ -338,12 +338,13 @@ TEST(CygIdentify, InlinedCopyIsReportedNotMocked) {
 TEST(CygIdentify, InlinedCopyIsReportedAtRegistration) {
   if (!kInlinedCopiesChecked) GTEST_SKIP() << "no libdw for this target";
   const std::string hint =
-      "MockItNow: `Cyg::Doubled(int)` is inlined into `CygCallers::DoubledInline(int)` at "
-      "cyg_cut.cpp:71: calls there run the real code.";
+      "MockItNow: `Cyg::FirstByte(char const*)` is inlined into "
+      "`CygCallers::FirstBytes(char const*)` at cyg_cut.cpp:85 (and 1 more place): calls "
+      "there run the real code.";
   {
     MockItNow::Mocker mocker;
     testing::internal::CaptureStderr();
-    REGISTER(Cyg::Doubled);
+    REGISTER(Cyg::FirstByte);
     const std::string err = testing::internal::GetCapturedStderr();
     EXPECT_TRUE(Contains(err, "MockItNow warning\n" + hint)) << err;
   }
@@ -351,7 +352,7 @@ TEST(CygIdentify, InlinedCopyIsReportedAtRegistration) {
   {
     MockItNow::Mocker mocker;
     mocker.FailOnInlinedCopies(true);
-    REGISTER(Cyg::Doubled);
+    REGISTER(Cyg::FirstByte);
   }
   ASSERT_EQ(failures.failures.size(), 1u) << failures.All();
   EXPECT_EQ(failures.failures[0].kind, Kind::kUsage);

@@ -70,3 +70,17 @@ int Counter::Bump() { return ++value_; }
 namespace CygCallers {
 int DoubledInline(int x) { return Cyg::Doubled(x) + 1; }
 }  // namespace CygCallers
+
+// Inlined twice into FirstBytes, each copy keeping a load of its own, so the
+// debug information keeps both (clang records no copy of Doubled: it
+// becomes part of the caller's lea).
+namespace Cyg {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wattributes"
+__attribute__((always_inline)) int FirstByte(const char* s) { return s[0] * 3; }
+#pragma GCC diagnostic pop
+}  // namespace Cyg
+
+namespace CygCallers {
+int FirstBytes(const char* s) { return Cyg::FirstByte(s) + Cyg::FirstByte(s + 1); }
+}  // namespace CygCallers

@@ -21,6 +21,7 @@ void Log(int level);
 int Safe(int x) noexcept;
 int Recurse(int n);  // n + Recurse(n - 1), 0 at 0
 int Doubled(int x);  // also always inlined into CygCallers::DoubledInline
+int FirstByte(const char* s);  // s[0] * 3; always inlined, twice, into CygCallers::FirstBytes
 bool ReadSize(int* width, int* height);  // out-parameters: 1 x 1
 
 // What the x86-64 DWARF path must find (docs/backends.md, "arguments").
@@ -69,7 +70,7 @@ int AddFastcall(int a, int b, int c);
 #endif
 
 // Callers in other translation units (cut/cyg_callers.cpp), except
-// DoubledInline, which is next to Doubled so that it inlines it.
+// DoubledInline and FirstBytes, next to what they inline.
 namespace CygCallers {
 int Add(int a, int b);
 int AnswerTwice();  // Answer() + Answer()
@@ -87,6 +88,7 @@ int Bump(Cyg::Counter& c);
 int Recurse(int n);
 int DoubledInline(int x);  // Doubled(x) + 1, Doubled inlined
 int DoubledCall(int x);    // Doubled(x) + 1, a real call
+int FirstBytes(const char* s);  // FirstByte(s) + FirstByte(s + 1), both inlined
 int Area();                // ReadSize -> w * h, or -1
 // Keeps many values live across a call to Add (callee-saved registers at -O2).
 long ManyLive(long x);
