@@ -31,17 +31,16 @@ std::string Hint(const std::string& fn, const std::string& caller, const std::st
 const std::string kO2Hint = Hint("inl_o2::Helper(char const*)", "inl_o2::Api(char const*)",
                                  "inlined_o2.cpp:" + std::to_string(inl_o2::kApiCallLine));
 
-void SkipWithoutDwarfReader() {
-#if !MOCKITNOW_TEST_HAS_LIBDW
-  GTEST_SKIP() << "MockItNow is built without libdw for this target: inlined copies "
-                  "are not looked for";
-#endif
-}
-
 }  // namespace
 
+// A macro: GTEST_SKIP() only leaves the function it is written in.
+#define SKIP_WITHOUT_DWARF_READER()                                                 \
+  if (!MOCKITNOW_TEST_HAS_LIBDW)                                                    \
+  GTEST_SKIP() << "MockItNow is built without libdw for this target: inlined copies " \
+                  "are not looked for"
+
 TEST(Inlined, InlinedHelperIsReportedWithCallerAndLine) {
-  SkipWithoutDwarfReader();
+  SKIP_WITHOUT_DWARF_READER();
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] { REGISTER(inl_o2::Helper).DefaultReturn(100); });
   EXPECT_TRUE(Contains(err, "MockItNow warning\n" + kO2Hint + "\n")) << err;
@@ -51,7 +50,7 @@ TEST(Inlined, InlinedHelperIsReportedWithCallerAndLine) {
 }
 
 TEST(Inlined, AtTheBuildTypesOptimisationTheReportMatchesWhatRuns) {
-  SkipWithoutDwarfReader();
+  SKIP_WITHOUT_DWARF_READER();
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] { REGISTER(inl::Helper).DefaultReturn(100); });
   // Whether the compiler inlined Helper at this optimisation level is what
@@ -69,7 +68,7 @@ TEST(Inlined, AtTheBuildTypesOptimisationTheReportMatchesWhatRuns) {
 }
 
 TEST(Inlined, MemberInlinedTwiceIntoAMemberOfItsClass) {
-  SkipWithoutDwarfReader();
+  SKIP_WITHOUT_DWARF_READER();
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] { REGISTER(inl_o2::Meter::Step); });
   EXPECT_TRUE(Contains(err, Hint("inl_o2::Meter::Step(char const*)", "inl_o2::Meter::Twice(char const*)",
@@ -79,7 +78,7 @@ TEST(Inlined, MemberInlinedTwiceIntoAMemberOfItsClass) {
 }
 
 TEST(Inlined, NoinlineFunctionIsNotReported) {
-  SkipWithoutDwarfReader();
+  SKIP_WITHOUT_DWARF_READER();
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] {
     REGISTER(inl::Kept).DefaultReturn(5);
@@ -91,7 +90,7 @@ TEST(Inlined, NoinlineFunctionIsNotReported) {
 }
 
 TEST(Inlined, FailOnInlinedCopiesMakesItAUsageFailureAtRegister) {
-  SkipWithoutDwarfReader();
+  SKIP_WITHOUT_DWARF_READER();
   CollectFailures collect;
   {
     MockItNow::Mocker mocker;
@@ -108,7 +107,7 @@ TEST(Inlined, FailOnInlinedCopiesMakesItAUsageFailureAtRegister) {
 }
 
 TEST(Inlined, FailOnInlinedCopiesLeavesANoinlineFunctionAlone) {
-  SkipWithoutDwarfReader();
+  SKIP_WITHOUT_DWARF_READER();
   CollectFailures collect;
   {
     MockItNow::Mocker mocker;
@@ -120,7 +119,7 @@ TEST(Inlined, FailOnInlinedCopiesLeavesANoinlineFunctionAlone) {
 }
 
 TEST(Inlined, MissingCallCarriesTheHint) {
-  SkipWithoutDwarfReader();
+  SKIP_WITHOUT_DWARF_READER();
   CollectFailures collect;
   StderrOf([] {
     MockItNow::Mocker mocker;
