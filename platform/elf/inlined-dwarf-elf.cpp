@@ -25,6 +25,7 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -39,9 +40,11 @@ struct Site {
   Dwarf_Off caller;   // the subprogram or inlined copy it sits in
 };
 
+// Names point into libdw's string tables (the Dwarf stays open): indexing
+// a -g test executable creates no string of its own.
 struct Function {
-  Dwarf_Off key;            // its abstract DIE (or its own, if it has none)
-  std::string linkage;      // external functions only: matched across units
+  Dwarf_Off key;                   // its abstract DIE (or its own, if it has none)
+  std::string_view linkage;        // external functions only: matched across units
 };
 
 struct ModuleIndex {
@@ -51,17 +54,17 @@ struct ModuleIndex {
   std::unordered_map<Dwarf_Addr, Function> entries;  // DWARF address -> function
   std::vector<Site> sites;
   std::unordered_multimap<Dwarf_Off, std::size_t> by_key;
-  std::unordered_multimap<std::string, std::size_t> by_linkage;
+  std::unordered_multimap<std::string_view, std::size_t> by_linkage;
 };
 
-std::string AttrString(Dwarf_Die* die, unsigned name) {
+std::string_view AttrString(Dwarf_Die* die, unsigned name) {
   Dwarf_Attribute a;
   const char* s = dwarf_attr_integrate(die, name, &a) ? dwarf_formstring(&a) : nullptr;
   return s ? s : "";
 }
 
-std::string LinkageName(Dwarf_Die* die) {
-  std::string s = AttrString(die, DW_AT_linkage_name);
+std::string_view LinkageName(Dwarf_Die* die) {
+  std::string_view s = AttrString(die, DW_AT_linkage_name);
   return s.empty() ? AttrString(die, DW_AT_MIPS_linkage_name) : s;
 }
 
@@ -110,9 +113,9 @@ void Walk(Dwarf_Die* parent, Dwarf_Off caller, ModuleIndex* index) {
         Dwarf_Addr pc;
         if (EntryOf(&c, &pc)) {
           Dwarf_Die origin = Origin(c);
-          Function fn{dwarf_dieoffset(&origin), ""};
+          Function fn{dwarf_dieoffset(&origin), {}};
           if (IsExternal(&c)) fn.linkage = LinkageName(&c);
-          index->entries.emplace(pc, std::move(fn));
+          index->entries.emplace(pc, fn);
         }
         Walk(&c, dwarf_dieoffset(&c), index);
         break;
@@ -124,8 +127,8 @@ void Walk(Dwarf_Die* parent, Dwarf_Off caller, ModuleIndex* index) {
         index->sites.push_back({dwarf_dieoffset(&c), caller});
         index->by_key.emplace(dwarf_dieoffset(&origin), i);
         if (IsExternal(&origin)) {
-          std::string linkage = LinkageName(&origin);
-          if (!linkage.empty()) index->by_linkage.emplace(std::move(linkage), i);
+          std::string_view linkage = LinkageName(&origin);
+          if (!linkage.empty()) index->by_linkage.emplace(linkage, i);
         }
         Walk(&c, dwarf_dieoffset(&c), index);
         break;
@@ -192,7 +195,8 @@ ModuleIndex* IndexOf(const struct link_map* lm) {
   return slot.get();
 }
 
-std::string Demangled(const std::string& mangled) {
+std::string Demangled(std::string_view name) {
+  const std::string mangled(name);
   int status = 0;
   char* out = abi::__cxa_demangle(mangled.c_str(), nullptr, nullptr, &status);
   if (status != 0 || !out) return mangled;
@@ -202,10 +206,10 @@ std::string Demangled(const std::string& mangled) {
 }
 
 std::string FunctionName(Dwarf_Die* die) {
-  std::string linkage = LinkageName(die);
+  std::string_view linkage = LinkageName(die);
   if (!linkage.empty()) return Demangled(linkage);
-  std::string name = AttrString(die, DW_AT_name);
-  return name.empty() ? "an unnamed function" : name;
+  std::string_view name = AttrString(die, DW_AT_name);
+  return name.empty() ? "an unnamed function" : std::string(name);
 }
 
 InlinedCopy Describe(const ModuleIndex& index, const Site& site) {
