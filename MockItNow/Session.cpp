@@ -538,8 +538,7 @@ void Session::CheckInlinedCopies(Registration* reg) {
       std::fprintf(stderr,
                    "%s:%d: MockItNow note: inlined copies of %s (and of any function "
                    "registered later in this process without debug information) could "
-                   "not be checked: %s; build the code under test with -g "
-                   "(mockitnow_instrument adds it)\n",
+                   "not be checked: %s\n",
                    reg->loc.file.c_str(), reg->loc.line, reg->name.c_str(),
                    found.why.c_str());
       std::fflush(stderr);

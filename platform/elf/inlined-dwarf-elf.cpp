@@ -251,12 +251,15 @@ void FindInlinedCopies(const void* entry, InlinedCopies* out) {
   ModuleIndex* own = IndexOf(home);
   const std::string module = (home->l_name && *home->l_name) ? home->l_name : "the executable";
   if (!own->dwarf) {
-    out->why = module + " has no debug information";
+    out->why = module + " has no debug information; build the code under test with -g "
+               "(mockitnow_instrument adds it)";
     return;
   }
   auto fn = own->entries.find(reinterpret_cast<Dwarf_Addr>(entry) - own->bias);
   if (fn == own->entries.end()) {
-    out->why = "its translation unit in " + module + " has no debug information";
+    out->why = "its translation unit in " + module +
+               " has no debug information; build the code under test with -g "
+               "(mockitnow_instrument adds it)";
     return;
   }
   out->checked = true;

@@ -9,7 +9,8 @@ namespace internal {
 
 void FindInlinedCopies(const void*, InlinedCopies* out) {
   *out = InlinedCopies();
-  out->why = "MockItNow was built without libdw for this target";
+  out->why = "MockItNow was built without libdw for this target (libdw-dev for it was "
+             "not found when MockItNow was configured)";
 }
 
 }  // namespace internal
