@@ -78,6 +78,10 @@ struct Registration {
   // the dispatcher until the mock has finished (PinScope). The Mocker's end
   // waits for them before it frees anything.
   std::atomic<unsigned> in_flight{0};
+  // Non-empty: the compiler inlined copies of this function into callers,
+  // whose calls bypass the mock; said at registration and repeated in its
+  // "Missing call" failures, where it is the likely reason.
+  std::string inlined_hint;
 };
 
 // How the typed layer wants one parameter (`this` included) handed over by a
@@ -346,6 +350,7 @@ class Session {
   Phase phase = Phase::kSetup;
   bool ordered = true;
   bool intercept_all_threads = false;
+  bool fail_on_inlined_copies = false;  // inlined copies: usage failure, not a warning
   SourceLoc loc;
   SourceLoc phase_loc;
   int record_counter = 0;
@@ -368,6 +373,7 @@ class Session {
  private:
   void Insert(const void* key, Registration* reg);
   void WatchClones(const Registration* reg);
+  void CheckInlinedCopies(Registration* reg);
   ExpectationBase* Default(Registration* reg);
 
   std::vector<std::unique_ptr<Registration>> regs_;
