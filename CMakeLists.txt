@@ -9,6 +9,10 @@ else()
 endif()
 option(MOCKITNOW_BUILD_TESTS "Build MockItNow's tests" ${MOCKITNOW_TOP_LEVEL})
 option(MOCKITNOW_BUILD_EXAMPLES "Build MockItNow's examples" ${MOCKITNOW_TOP_LEVEL})
+# The tests check the inlined-copy report on every leg, so a build of them
+# must not silently fall back to "not looked for" (32-bit: libdw-dev:i386).
+option(MOCKITNOW_REQUIRE_LIBDW "Fail to configure without a libdw for the target"
+       ${MOCKITNOW_BUILD_TESTS})
 option(MOCKITNOW_PATCHABLE_TESTS
   "Instrument the tests' code under test with mockitnow_instrument(PATCHABLE)" OFF)
 

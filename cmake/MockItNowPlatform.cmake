@@ -64,13 +64,15 @@ if(_mockitnow_libdw_ok)
   set(MOCKITNOW_PLATFORM_LIBS
     $<BUILD_INTERFACE:${MOCKITNOW_LIBDW}> $<INSTALL_INTERFACE:dw>)
   set(MOCKITNOW_HAS_LIBDW ON)
-elseif(CMAKE_SIZEOF_VOID_P EQUAL 8)
+elseif(CMAKE_SIZEOF_VOID_P EQUAL 8 OR MOCKITNOW_REQUIRE_LIBDW)
   # The x86-64 argument reader cannot do without it, and a 64-bit host has
   # no reason to lack it: required.
   message(FATAL_ERROR "MockItNow needs libdw (elfutils) to read debug information "
                       "(inlined copies of mocked functions; the instrument-functions "
-                      "backend's arguments): install libdw-dev "
-                      "(Debian/Ubuntu: apt-get install libdw-dev)")
+                      "backend's arguments): install libdw-dev for this "
+                      "${CMAKE_SIZEOF_VOID_P}-byte target (Debian/Ubuntu: apt-get install "
+                      "libdw-dev, for -m32 libdw-dev:i386 after dpkg --add-architecture "
+                      "i386; tools/install-deps does both)")
 else()
   list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/inlined-none-elf.cpp)
   set(MOCKITNOW_HAS_LIBDW OFF)

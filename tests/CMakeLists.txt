@@ -138,7 +138,11 @@ mockitnow_test_instrument(mockitnow_cut_inlined_o2 KEEP_INLINING)
 target_compile_options(mockitnow_cut_inlined_o2 PRIVATE -O2)
 set(MOCKITNOW_KEEP_INLINING_inlined ON)
 set(MOCKITNOW_CUT_inlined cut/inlined.cpp)
-set(MOCKITNOW_LIBS_inlined mockitnow_cut_inlined_o2)
+add_library(mockitnow_cut_inlined_nodebug STATIC cut/inlined_nodebug.cpp)
+target_include_directories(mockitnow_cut_inlined_nodebug PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_test_instrument(mockitnow_cut_inlined_nodebug)
+target_compile_options(mockitnow_cut_inlined_nodebug PRIVATE -g0)  # after the hook's -g
+set(MOCKITNOW_LIBS_inlined mockitnow_cut_inlined_o2 mockitnow_cut_inlined_nodebug)
 set(MOCKITNOW_SRCS_multi_tu test_multi_tu_b.cpp)
 set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
 

@@ -33,14 +33,7 @@ const std::string kO2Hint = Hint("inl_o2::Helper(char const*)", "inl_o2::Api(cha
 
 }  // namespace
 
-// A macro: GTEST_SKIP() only leaves the function it is written in.
-#define SKIP_WITHOUT_DWARF_READER()                                                 \
-  if (!MOCKITNOW_TEST_HAS_LIBDW)                                                    \
-  GTEST_SKIP() << "MockItNow is built without libdw for this target: inlined copies " \
-                  "are not looked for"
-
 TEST(Inlined, InlinedHelperIsReportedWithCallerAndLine) {
-  SKIP_WITHOUT_DWARF_READER();
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] { REGISTER(inl_o2::Helper).DefaultReturn(100); });
   EXPECT_TRUE(Contains(err, "MockItNow warning\n" + kO2Hint + "\n")) << err;
@@ -50,7 +43,6 @@ TEST(Inlined, InlinedHelperIsReportedWithCallerAndLine) {
 }
 
 TEST(Inlined, AtTheBuildTypesOptimisationTheReportMatchesWhatRuns) {
-  SKIP_WITHOUT_DWARF_READER();
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] { REGISTER(inl::Helper).DefaultReturn(100); });
   // Whether the compiler inlined Helper at this optimisation level is what
@@ -68,7 +60,6 @@ TEST(Inlined, AtTheBuildTypesOptimisationTheReportMatchesWhatRuns) {
 }
 
 TEST(Inlined, MemberInlinedTwiceIntoAMemberOfItsClass) {
-  SKIP_WITHOUT_DWARF_READER();
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] { REGISTER(inl_o2::Meter::Step); });
   EXPECT_TRUE(Contains(err, Hint("inl_o2::Meter::Step(char const*)", "inl_o2::Meter::Twice(char const*)",
@@ -78,7 +69,6 @@ TEST(Inlined, MemberInlinedTwiceIntoAMemberOfItsClass) {
 }
 
 TEST(Inlined, NoinlineFunctionIsNotReported) {
-  SKIP_WITHOUT_DWARF_READER();
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] {
     REGISTER(inl::Kept).DefaultReturn(5);
@@ -90,7 +80,6 @@ TEST(Inlined, NoinlineFunctionIsNotReported) {
 }
 
 TEST(Inlined, FailOnInlinedCopiesMakesItAUsageFailureAtRegister) {
-  SKIP_WITHOUT_DWARF_READER();
   CollectFailures collect;
   {
     MockItNow::Mocker mocker;
@@ -107,7 +96,6 @@ TEST(Inlined, FailOnInlinedCopiesMakesItAUsageFailureAtRegister) {
 }
 
 TEST(Inlined, FailOnInlinedCopiesLeavesANoinlineFunctionAlone) {
-  SKIP_WITHOUT_DWARF_READER();
   CollectFailures collect;
   {
     MockItNow::Mocker mocker;
@@ -119,7 +107,6 @@ TEST(Inlined, FailOnInlinedCopiesLeavesANoinlineFunctionAlone) {
 }
 
 TEST(Inlined, MissingCallCarriesTheHint) {
-  SKIP_WITHOUT_DWARF_READER();
   CollectFailures collect;
   StderrOf([] {
     MockItNow::Mocker mocker;
@@ -133,17 +120,14 @@ TEST(Inlined, MissingCallCarriesTheHint) {
   EXPECT_TRUE(Contains(collect.failures[0].message, "\n  " + kO2Hint)) << collect.failures[0].message;
 }
 
-TEST(Inlined, WithoutADwarfReaderANoteSaysSoOnce) {
-#if MOCKITNOW_TEST_HAS_LIBDW
-  GTEST_SKIP() << "this build reads the debug information";
-#else
+TEST(Inlined, WithoutDebugInformationANoteSaysSoOnce) {
   MockItNow::Mocker mocker;
   std::string err = StderrOf([] {
-    REGISTER(inl_o2::Helper);
-    REGISTER(inl::Helper);
+    REGISTER(inl_nodebug::Plain).DefaultReturn(-1);
+    REGISTER(inl_o2::Kept);  // has debug information: no second note
   });
-  EXPECT_TRUE(Contains(err, "MockItNow note: inlined copies of inl_o2::Helper(char const*)"))
+  EXPECT_TRUE(Contains(err, "MockItNow note: inlined copies of inl_nodebug::Plain(int)"))
       << err;
   EXPECT_EQ(err.find("MockItNow note"), err.rfind("MockItNow note")) << err;  // once
-#endif
+  EXPECT_EQ(inl_nodebug::Plain(1), -1);  // and it is mocked all the same
 }

@@ -13,6 +13,10 @@ int UsesKept(int x);     // 2 * Kept(x)
 constexpr int kApiCallLine = 8;
 }  // namespace inl
 
+namespace inl_nodebug {  // inlined_nodebug.cpp: built -g0
+int Plain(int x);         // x + 1
+}  // namespace inl_nodebug
+
 namespace inl_o2 {
 int Helper(const char* s);
 int Api(const char* s);  // 2 * Helper(s), at inlined_o2.cpp:kApiCallLine

@@ -336,7 +336,6 @@ TEST(CygIdentify, InlinedCopyIsReportedNotMocked) {
 // Registration finds the inlined copy in the debug information and says so
 // before anything runs, on both backends (issue 11).
 TEST(CygIdentify, InlinedCopyIsReportedAtRegistration) {
-  if (!kInlinedCopiesChecked) GTEST_SKIP() << "no libdw for this target";
   const std::string hint =
       "MockItNow: `Cyg::FirstByte(char const*)` is inlined into "
       "`CygCallers::FirstBytes(char const*)` at cyg_cut.cpp:85 (and 1 more place): calls "
