@@ -447,7 +447,8 @@ bool Session::Unpublish() {
   Session* self = this;
   g_all_threads_session.compare_exchange_strong(self, nullptr);
   if (!shared) return true;  // no other thread ever entered it
-  const auto until = std::chrono::steady_clock::now() + EndTimeout();
+  const std::chrono::milliseconds timeout = EndTimeout();
+  const auto until = std::chrono::steady_clock::now() + timeout;
   bool drained = WaitForPins(until);
   drained = drained && WaitUntil(
                            [this] {
@@ -467,7 +468,7 @@ bool Session::Unpublish() {
   if (busy.empty()) busy = "a call that had just found this Mocker";
   ReportUsage("MockItNow: the Mocker created at " + Loc(loc) + " ends while " + busy +
                   " on another thread did not return within " +
-                  std::to_string(EndTimeout().count()) +
+                  std::to_string(timeout.count()) +
                   " ms (a mock that blocks?). Its memory is kept, not freed, so those "
                   "calls finish safely; every new call runs the real function. Stop "
                   "the threads before the Mocker ends (MOCKITNOW_END_TIMEOUT_MS sets the "
@@ -494,36 +495,31 @@ void Session::Shutdown() {
 }
 
 void Session::Insert(const void* key, Registration* reg) {
+  // Puts k -> r in the first free slot of its probe sequence; the value is
+  // stored before the key, so a reader that sees the key sees its value.
+  auto place = [](Table* t, const void* k, Registration* r) {
+    for (std::size_t i = Hash(k, t->mask);; i = (i + 1) & t->mask) {
+      if (!t->slots[i].key.load(std::memory_order_relaxed)) {
+        t->slots[i].reg.store(r, std::memory_order_relaxed);
+        t->slots[i].key.store(k, std::memory_order_release);
+        ++t->used;
+        return;
+      }
+    }
+  };
   Table* t = table_.load(std::memory_order_relaxed);
   if ((t->used + 1) * 2 > t->mask + 1) {
     // Grow into a new table, published whole; readers of the old one still
     // find every key it had, and it is freed with the session.
     auto grown = std::make_unique<Table>((t->mask + 1) * 2);
-    for (std::size_t i = 0; i <= t->mask; ++i) {
-      const void* k = t->slots[i].key.load(std::memory_order_relaxed);
-      if (!k) continue;
-      for (std::size_t j = Hash(k, grown->mask);; j = (j + 1) & grown->mask) {
-        if (!grown->slots[j].key.load(std::memory_order_relaxed)) {
-          grown->slots[j].reg.store(t->slots[i].reg.load(std::memory_order_relaxed),
-                                    std::memory_order_relaxed);
-          grown->slots[j].key.store(k, std::memory_order_relaxed);
-          ++grown->used;
-          break;
-        }
-      }
-    }
+    for (std::size_t i = 0; i <= t->mask; ++i)
+      if (const void* k = t->slots[i].key.load(std::memory_order_relaxed))
+        place(grown.get(), k, t->slots[i].reg.load(std::memory_order_relaxed));
     t = grown.get();
     tables_.push_back(std::move(grown));
     table_.store(t, std::memory_order_release);
   }
-  for (std::size_t i = Hash(key, t->mask);; i = (i + 1) & t->mask) {
-    if (!t->slots[i].key.load(std::memory_order_relaxed)) {
-      t->slots[i].reg.store(reg, std::memory_order_relaxed);
-      t->slots[i].key.store(key, std::memory_order_release);  // after its value
-      ++t->used;
-      return;
-    }
-  }
+  place(t, key, reg);
 }
 
 Registration* Session::Lookup(const void* site) const {
