@@ -9,6 +9,8 @@
 #   mocked     -pg -mfentry                              (BM_MockedReturn, BM_Replay*, BM_Spy)
 # The workload (src/workload.cpp) is compiled four times the same way, plus
 # -finstrument-functions with empty hooks (src/cyg_hooks.cpp, uninstrumented).
+# The peers (src/peer_*.cpp, uninstrumented): Google Mock, HippoMocks and
+# trompeloeil, all required (tools/install-deps installs them).
 cmake_minimum_required(VERSION 3.20)
 project(MockItNowBench LANGUAGES C CXX ASM)
 
@@ -26,6 +28,22 @@ find_package(benchmark REQUIRED)
 find_package(GTest REQUIRED)
 if(NOT TARGET GTest::gmock AND TARGET GTest::GMock)
   add_library(GTest::gmock ALIAS GTest::GMock)
+endif()
+
+# The peers MockItNow is measured against (BM_HippoMocks*, BM_Trompeloeil),
+# beside Google Mock. Both are required: a bench without them would print
+# ratios to nothing, so a missing one stops the configure with the fix.
+find_path(HIPPOMOCKS_INCLUDE_DIR HippoMocks/hippomocks.h)
+if(NOT HIPPOMOCKS_INCLUDE_DIR)
+  message(FATAL_ERROR "bench: HippoMocks not found (HippoMocks/hippomocks.h); "
+    "install it with tools/install-deps (Debian package hippomocks) or set "
+    "HIPPOMOCKS_INCLUDE_DIR to the directory that holds HippoMocks/")
+endif()
+find_package(trompeloeil CONFIG QUIET)
+if(NOT TARGET trompeloeil::trompeloeil)
+  message(FATAL_ERROR "bench: trompeloeil not found (its CMake package); "
+    "install it with tools/install-deps (Debian package libtrompeloeil-cpp-dev) "
+    "or set trompeloeil_DIR")
 endif()
 
 set(_src ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -63,9 +81,16 @@ mockitnow_instrument(bench_many)
 add_library(bench_plain_helpers STATIC ${_src}/virtual.cpp ${_src}/cyg_hooks.cpp)
 target_include_directories(bench_plain_helpers PRIVATE ${_src})
 
+# Peers, uninstrumented, each in its own translation unit (their macros clash);
+# an OBJECT library, so their BENCHMARK registrations are linked in.
+add_library(bench_peers OBJECT ${_src}/peer_hippomocks.cpp ${_src}/peer_trompeloeil.cpp
+  ${_src}/peer_subject.cpp)
+target_include_directories(bench_peers PRIVATE ${_src} ${HIPPOMOCKS_INCLUDE_DIR})
+target_link_libraries(bench_peers PRIVATE trompeloeil::trompeloeil benchmark::benchmark)
+
 add_executable(mockitnow_bench ${_src}/bench_main.cpp)
 target_include_directories(mockitnow_bench PRIVATE ${_src})
 target_link_libraries(mockitnow_bench PRIVATE
   bench_plain bench_idle bench_patch bench_mocked bench_cyg bench_idle_policy bench_patch_policy
-  bench_many bench_plain_helpers
+  bench_many bench_plain_helpers bench_peers
   MockItNow::MockItNow GTest::gmock benchmark::benchmark)

@@ -19,6 +19,9 @@ BENCH_DECLARE_VARIANT(cyg)
 BENCH_DECLARE_VARIANT(idle_policy)
 BENCH_DECLARE_VARIANT(patch_policy)
 
+// The free function HippoMocks patches (peer_subject.cpp, uninstrumented).
+int Subject_hippo(int x);
+
 // 1000 distinct instrumented functions (many.cpp).
 constexpr int kManyCount = 1000;
 using ManyFn = int (*)(int);
