@@ -29,9 +29,25 @@ TARGETS = [
     ("BM_Workload/patchable", "BM_Workload/plain", 1.1),
 ]
 
+# Issue #14's goals: printed with their ratio, not part of --check (the
+# targets above) while they are open. (name, reference, factor) as above.
+GOALS = [
+    ("BM_MockedReturnFast", "BM_HippoMocksFree", 0.5),
+    ("BM_MockedReturnFast", "BM_Plain", 3.0),
+    ("BM_MockedReturn", "BM_HippoMocksFree", 1.0),
+    ("BM_ReplayStrict", "BM_HippoMocksFree", 1.0),
+    ("BM_ReplayScaling/100000", "BM_ReplayScaling/1000", 1.2),
+]
+
+# The other mocking libraries, measured in the same run (bench/src/peer_*.cpp
+# and bench_main.cpp), and the MockItNow figures compared with each of them.
+PEERS = ["BM_HippoMocksFree", "BM_HippoMocksInterface", "BM_Trompeloeil",
+         "BM_GMockNiceOnCall", "BM_GMock"]
+MOCKITNOW = ["BM_MockedReturnFast", "BM_MockedReturn", "BM_ReplayStrict",
+             "BM_ReplayIgnoreArgs", "BM_Spy"]
+
 # Second ratio column: what else a figure is compared with.
 SECOND = {
-    "BM_MockedReturn": ["BM_GMock", "BM_GMockNiceOnCall"],
     # The inlining policy's price: the same hook with and without it.
     "BM_Workload/idle_default_policy": ["BM_Workload/idle"],
     "BM_Workload/patchable_default_policy": ["BM_Workload/patchable"],
@@ -40,7 +56,8 @@ SECOND = {
 ORDER = [
     "BM_Plain", "BM_IdlePatchable", "BM_Idle", "BM_ActiveUnmocked",
     "BM_ActiveUnmocked_1reg", "BM_Virtual", "BM_MockedReturn", "BM_ReplayStrict",
-    "BM_ReplayIgnoreArgs", "BM_Spy", "BM_GMockNiceOnCall", "BM_GMock",
+    "BM_ReplayIgnoreArgs", "BM_Spy", "BM_MockedReturnFast", "BM_HippoMocksFree",
+    "BM_HippoMocksInterface", "BM_Trompeloeil", "BM_GMockNiceOnCall", "BM_GMock",
 ]
 
 
@@ -119,9 +136,23 @@ def rows(figures):
     return out
 
 
-def check(figures):
+def peer_table(figures):
+    """Rows: each MockItNow figure; columns: its ratio to each peer (x < 1:
+    MockItNow is faster). Only benchmarks present in this run."""
+    peers = [p for p in PEERS if p in figures]
+    ours = [m for m in MOCKITNOW if m in figures]
+    head = ["MockItNow", "median"] + ["x " + p[3:] for p in peers]
+    body = []
+    for m in ours:
+        v = figures[m]["ns"]
+        body.append([m, fmt_ns(v)] + ["%.3f" % (v / figures[p]["ns"]) for p in peers])
+    body.append(["(peer median)", ""] + [fmt_ns(figures[p]["ns"]) for p in peers])
+    return head, body
+
+
+def check(figures, targets=TARGETS):
     results = []
-    for name, ref, factor in TARGETS:
+    for name, ref, factor in targets:
         if name not in figures or ref not in figures:
             results.append((name, ref, factor, None, None))
             continue
@@ -217,6 +248,8 @@ def main():
         sys.exit("report.py: %s has no %s" % (a.json, PLAIN))
     table = rows(figures)
     results = check(figures)
+    goals = check(figures, GOALS)
+    phead, pbody = peer_table(figures)
     print("Machine: " + machine(context))
     print()
     head = ("benchmark", "median", "x Plain", "other ratios", "range over repetitions")
@@ -230,20 +263,38 @@ def main():
         for r in [head] + table:
             print("  ".join(str(c).ljust(w[i]) for i, c in enumerate(r)).rstrip())
     print()
-    if a.markdown:
-        print("| target | ratio | holds |")
-        print("|---|---:|---|")
-    else:
-        print("Targets:")
-    for name, ref, factor, r, ok in results:
-        label = "%s <= %g x %s" % (name, factor, ref)
-        verdict = "missing" if ok is None else ("yes" if ok else "NO")
-        rs = "-" if r is None else "%.3f" % r
+    if len(phead) > 2:
         if a.markdown:
-            print("| %s | %s | %s |" % (label, rs, verdict))
+            print("MockItNow against its peers, same run (each cell: MockItNow's median / the peer's):")
+            print()
+            print("| " + " | ".join(phead) + " |")
+            print("|---|---:|" + "---:|" * (len(phead) - 2))
+            for r in pbody:
+                print("| " + " | ".join(r) + " |")
         else:
-            print("  %-50s %7s  %s" % (label, rs, verdict))
-    print()
+            print("MockItNow against its peers, same run (MockItNow's median / the peer's):")
+            w = [max(len(r[i]) for r in pbody + [phead]) for i in range(len(phead))]
+            for r in [phead] + pbody:
+                print("  " + "  ".join(c.rjust(w[i]) if i else c.ljust(w[i])
+                                       for i, c in enumerate(r)).rstrip())
+        print()
+    for title, res in (("Targets", results), ("Goals of issue #14 (not checked)", goals)):
+        if a.markdown:
+            print("%s:" % title)
+            print()
+            print("| target | ratio | holds |")
+            print("|---|---:|---|")
+        else:
+            print("%s:" % title)
+        for name, ref, factor, r, ok in res:
+            label = "%s <= %g x %s" % (name, factor, ref)
+            verdict = "missing" if ok is None else ("yes" if ok else "NO")
+            rs = "-" if r is None else "%.3f" % r
+            if a.markdown:
+                print("| %s | %s | %s |" % (label, rs, verdict))
+            else:
+                print("  %-50s %7s  %s" % (label, rs, verdict))
+        print()
     if a.markdown:
         print("```")
     print(text_bars(figures))
