@@ -406,6 +406,11 @@ class Mocker {
   // By default only the creating thread is intercepted; this extends it to
   // every thread (register everything before other threads start).
   void InterceptAllThreads(bool all);
+  // Opt-in (x86-64, PATCHABLE code): functions registered after this patch
+  // their pad into a `jmp` to a pre-assembled stub instead of a call to the
+  // hook, so a mocked call returns straight to its caller (README: Fast
+  // redirect). Same rules and answers as without it.
+  void SetFastRedirect(bool fast);
   // A registered function the compiler inlined into a caller is reported at
   // its REGISTER as a warning (stderr); true makes it a usage failure there.
   // Set it before registering.

@@ -198,6 +198,28 @@ Session* LiveSession(ThreadState& ts) {
   return s;
 }
 
+// Sessions whose Mocker asked for the fast redirect (SetFastRedirect): kept
+// here rather than in Session, so the opt-in costs no change to core.h.
+std::mutex g_fast_mutex;
+std::vector<const Session*>* g_fast_sessions = new std::vector<const Session*>;
+bool WantsFast(const Session* s) {
+  std::lock_guard<std::mutex> lock(g_fast_mutex);
+  for (const Session* f : *g_fast_sessions)
+    if (f == s) return true;
+  return false;
+}
+void SetFast(const Session* s, bool on) {
+  std::lock_guard<std::mutex> lock(g_fast_mutex);
+  auto& v = *g_fast_sessions;
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    if (*it == s) {
+      if (!on) v.erase(it);
+      return;
+    }
+  }
+  if (on) v.push_back(s);
+}
+
 // The thunk's pre-dispatch filter (platform.h): counts per low 16 bits of a
 // registered site; 255 is sticky so a saturated slot never reads zero early.
 std::mutex g_filter_mutex;
@@ -314,6 +336,29 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
   ts.pin = r;  // released by the trampoline when the mock has finished
   ts.current = r;
   return r->target;
+}
+
+// The fast redirect's entry lands here (fentry-x86_64-sysv.S): slot k names
+// the function, so the owner's own calls take no lookup; every other call
+// (another thread, a guard, an ended session, a slot whose owner just left)
+// is the ordinary dispatch of the slot's site, the same rules as the thunk.
+// The answer is where to jump: the typed target, or the site (real body).
+extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(unsigned k,
+                                                                               void* saved) {
+  using namespace MockItNow::internal;
+  FastSlot& slot = FastSlots()[k];
+  ThreadState& ts = TS();
+  Session* s = ts.session;
+  if (!ts.guard && s && slot.owner.load(std::memory_order_acquire) == s &&
+      !s->ended.load(std::memory_order_relaxed)) {
+    if (Registration* r = slot.reg.load(std::memory_order_relaxed)) {
+      ts.current = r;
+      return r->target;
+    }
+  }
+  void* site = const_cast<unsigned char*>(slot.site);
+  void* target = mockitnow_dispatch(site, saved);
+  return target ? target : site;
 }
 
 namespace MockItNow {
@@ -480,9 +525,13 @@ bool Session::Unpublish() {
 void Session::Shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
+  SetFast(this, false);
   for (auto& reg : regs_) {
     FilterRemove(reg->site);
-    if (reg->pad) DisarmPad(reg->pad);  // the NOPs are back
+    if (reg->pad) {
+      UnbindFast(reg->pad, reg.get());  // the slot's calls: the ordinary way
+      DisarmPad(reg->pad);              // the NOPs are back
+    }
   }
   {
     std::lock_guard<std::mutex> lock(clones_mutex_);
@@ -640,7 +689,9 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
     return existing;
   }
   std::string pad_error;
-  if (info.pad && !ArmPad(info, &pad_error)) {
+  bool fast = false;
+  if (info.pad && !(WantsFast(this) ? ArmPadFast(info, &fast, &pad_error)
+                                    : ArmPad(info, &pad_error))) {
     throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
                      std::to_string(line) + "): its patchable entry at " +
                      PrintPointer(info.pad) + " could not be patched: " + pad_error);
@@ -667,6 +718,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   Insert(raw->site, raw);
   if (info.alias && info.alias != info.site && !Lookup(info.alias)) Insert(info.alias, raw);
   FilterAdd(raw->site);
+  if (fast) BindFast(info.pad, raw, this);  // from now on no lookup for this thread
   if (regs_.empty()) ActiveAdd(1);
   regs_.push_back(std::move(reg));
   WatchClones(raw);
@@ -1126,6 +1178,8 @@ Mocker::~Mocker() {
   }
   s_.reset();
 }
+
+void Mocker::SetFastRedirect(bool fast) { internal::SetFast(s_.get(), fast); }
 
 void Mocker::InterceptAllThreads(bool all) {
   s_->intercept_all_threads = all;

@@ -181,6 +181,13 @@ mockitnow_instrument(mockitnow_cut_patchable PATCHABLE)
 mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
                     LIBS mockitnow_cut_patchable mockitnow_cut_plain)
 
+# The fast redirect (Mocker::SetFastRedirect), also in every configuration,
+# over its own PATCHABLE code under test (callers in a TU of their own).
+add_library(mockitnow_cut_fast STATIC cut/fast.cpp cut/fast_callers.cpp)
+target_include_directories(mockitnow_cut_fast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_instrument(mockitnow_cut_fast PATCHABLE)
+mockitnow_add_gtest(test_fast_redirect SOURCES test_fast_redirect.cpp LIBS mockitnow_cut_fast)
+
 # REGISTER(Class::VirtualMethod) finds the vtable with dlsym: the
 # executable's symbols must be in its dynamic symbol table.
 set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)

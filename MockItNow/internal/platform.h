@@ -31,6 +31,7 @@
 #ifndef MOCKITNOW_INTERNAL_PLATFORM_H_
 #define MOCKITNOW_INTERNAL_PLATFORM_H_
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -49,6 +50,9 @@ extern unsigned char mockitnow_vector_mode;
 // instruction after the hook call); `saved` points at the saved registers.
 // Returns the address to jump to instead of the body, or null to continue.
 void* mockitnow_dispatch(void* site, void* saved);
+// Called by the fast redirect's entry (Mocker::SetFastRedirect): slot k's
+// answer, the typed target or the function's site (its real body).
+void* mockitnow_fast_dispatch(unsigned slot, void* saved);
 // The thunk itself; declared so registration can check where a hook call goes.
 void __fentry__();
 }
@@ -77,6 +81,30 @@ EntryInfo DecodeEntry(const void* fn);
 bool ArmPad(const EntryInfo& info, std::string* error);
 // Undo one ArmPad(); the last one writes the original NOPs back.
 void DisarmPad(const unsigned char* pad);
+
+// The fast redirect (Mocker::SetFastRedirect; x86-64 only, so far): the pad
+// becomes `jmp` to one of a fixed pool of pre-assembled stubs, each bound
+// for good to one pad's site, which sends every call to
+// mockitnow_fast_dispatch(slot). A slot's owner/registration say which
+// session answers that function's calls directly; every other call goes the
+// ordinary way (mockitnow_dispatch(site)), so the rules stay the same.
+class Session;
+struct Registration;
+struct FastSlot {
+  const unsigned char* site = nullptr;      // bound once, never changed
+  std::atomic<Session*> owner{nullptr};     // the session answering directly
+  std::atomic<Registration*> reg{nullptr};  // its registration (owner's thread only)
+};
+// Like ArmPad(), but writes the jump form when this port has stubs, the pad
+// is not armed yet, a stub slot is free and within reach; `*fast` says
+// whether it did (false: armed the ordinary way, or not at all on error).
+bool ArmPadFast(const EntryInfo& info, bool* fast, std::string* error);
+// After ArmPadFast() said fast: let `owner` answer through the slot.
+void BindFast(const unsigned char* pad, Registration* reg, Session* owner);
+// Before DisarmPad(): the slot forgets `reg` if it answers for it.
+void UnbindFast(const unsigned char* pad, const Registration* reg);
+// The slot table (MOCKITNOW_FAST_STUBS entries), for the dispatcher.
+FastSlot* FastSlots();
 // True if `pad` is currently patched by ArmPad().
 bool IsArmedPad(const unsigned char* pad);
 struct SignatureInfo;

@@ -13,7 +13,8 @@
 // (clang's i386 backend never emits a NOP longer than 2 bytes, whatever the
 // -march; any 5 bytes made of whole NOP instructions are taken as a pad)
 // (a pad patched by ArmPad is an e8 rel32 to the hook or to a nearby jump
-// to it; either way site = pad + 5).
+// to it, or, patched by ArmPadFast, an e9 rel32 to a fast stub; either way
+// site = pad + 5).
 // clang 14-16 -fsanitize=function (part of -fsanitize=undefined) puts an
 // 8-byte signature at the entry, before anything else: `eb 06` (jmp over it),
 // `76 32` ("v2"), a 32-bit RTTI offset. It is skipped like endbr.
@@ -144,8 +145,9 @@ EntryInfo DecodeEntry(const void* fn) {
   const Byte* q = SkipEndbr(SkipUbsanSignature(SkipEndbr(entry)));
   const Byte* target = nullptr;
   const Byte* site = nullptr;
-  if (q[0] == 0xe8 && IsArmedPad(q)) {
-    // Our own patch: it may call the hook through a nearby trampoline.
+  if ((q[0] == 0xe8 || q[0] == 0xe9) && IsArmedPad(q)) {
+    // Our own patch: it may call the hook through a nearby trampoline, or
+    // (e9, the fast redirect) jump to a fast stub.
     info.entry = entry;
     info.site = q + 5;
     info.pad = q;

@@ -56,7 +56,21 @@ constexpr bool k64 = sizeof(void*) == 8;
 struct Patch {
   unsigned refs = 0;
   Byte original[5];
+  int fast_slot = -1;  // >= 0: the pad jumps to that fast stub
 };
+
+// The fast redirect's stubs (fentry-x86_64-sysv.S): kFastStubs of 16 bytes
+// each, stub k at mockitnow_fast_stubs + 16 * k. A slot is bound to one pad's
+// site the first time that pad is armed fast and stays bound: a thread that
+// was sent to stub k an instant before the pad changed back still finds
+// that function's site there, never another function's.
+constexpr int kFastStubs = 256;  // MOCKITNOW_FAST_STUBS in the .S
+FastSlot g_fast_slots[kFastStubs];
+int g_fast_bound = 0;                             // slots bound so far
+std::map<const Byte*, int>& FastSlotOfPad() {     // pad -> its slot, for good
+  static auto* m = new std::map<const Byte*, int>;
+  return *m;
+}
 
 std::mutex& Mutex() {
   static std::mutex m;
@@ -181,6 +195,69 @@ bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
 }
 
 }  // namespace
+
+#if defined(__x86_64__)
+extern "C" const Byte mockitnow_fast_stubs[];
+#endif
+
+FastSlot* FastSlots() { return g_fast_slots; }
+
+bool ArmPadFast(const EntryInfo& info, bool* fast, std::string* error) {
+  *fast = false;
+#if defined(__x86_64__)
+  std::unique_lock<std::mutex> lock(Mutex());
+  const Byte* pad = info.pad;
+  const Byte* site = pad + 5;
+  auto& patches = Patches();
+  if (patches.count(pad) == 0) {
+    auto& slots = FastSlotOfPad();
+    auto it = slots.find(pad);
+    int k = it != slots.end() ? it->second : (g_fast_bound < kFastStubs ? g_fast_bound : -1);
+    const Byte* stub = k >= 0 ? mockitnow_fast_stubs + 16 * k : nullptr;
+    if (stub && Reachable(site, stub)) {
+      if (it == slots.end()) {
+        g_fast_slots[k].site = site;
+        slots.emplace(pad, k);
+        ++g_fast_bound;
+      }
+      Patch p;
+      std::memcpy(p.original, pad, 5);
+      Byte jmp[5] = {0xe9};  // jmp rel32: nothing pushed, the caller's frame stays
+      const auto rel = static_cast<std::int32_t>(reinterpret_cast<std::intptr_t>(stub) -
+                                                 reinterpret_cast<std::intptr_t>(site));
+      std::memcpy(jmp + 1, &rel, 4);
+      if (!Write5(pad, jmp, error)) return false;
+      p.refs = 1;
+      p.fast_slot = k;
+      patches.emplace(pad, p);
+      *fast = true;
+      return true;
+    }
+  }
+  lock.unlock();
+#endif
+  return ArmPad(info, error);  // armed already, pool used up, or out of reach
+}
+
+void BindFast(const unsigned char* pad, Registration* reg, Session* owner) {
+  std::lock_guard<std::mutex> lock(Mutex());
+  auto it = Patches().find(pad);
+  if (it == Patches().end() || it->second.fast_slot < 0) return;
+  FastSlot& slot = g_fast_slots[it->second.fast_slot];
+  if (slot.owner.load(std::memory_order_relaxed)) return;  // one owner at a time
+  slot.reg.store(reg, std::memory_order_relaxed);
+  slot.owner.store(owner, std::memory_order_release);  // reg is visible with it
+}
+
+void UnbindFast(const unsigned char* pad, const Registration* reg) {
+  std::lock_guard<std::mutex> lock(Mutex());
+  auto it = Patches().find(pad);
+  if (it == Patches().end() || it->second.fast_slot < 0) return;
+  FastSlot& slot = g_fast_slots[it->second.fast_slot];
+  if (slot.reg.load(std::memory_order_relaxed) != reg) return;
+  slot.owner.store(nullptr, std::memory_order_release);  // every call: the ordinary way
+  slot.reg.store(nullptr, std::memory_order_relaxed);
+}
 
 bool ArmPad(const EntryInfo& info, std::string* error) {
   std::lock_guard<std::mutex> lock(Mutex());

@@ -19,6 +19,95 @@
 #define SAVE_SIZE 640
 #define VEC 128
 
+/* SAVE_ARGS: store every argument register into the saved block at (%rsp)
+ * (64-byte aligned, SAVE_SIZE bytes); RESTORE_ARGS: load them all back, bit
+ * for bit. Shared by __fentry__'s slow path and the fast redirect's entry. */
+        .macro  SAVE_ARGS
+        movq    %rdi, 0(%rsp)                /* 1st integer argument          */
+        movq    %rsi, 8(%rsp)                /* 2nd integer argument          */
+        movq    %rdx, 16(%rsp)               /* 3rd (also 2nd return reg)     */
+        movq    %rcx, 24(%rsp)               /* 4th integer argument          */
+        movq    %r8, 32(%rsp)                /* 5th integer argument          */
+        movq    %r9, 40(%rsp)                /* 6th integer argument          */
+        movq    %rax, 48(%rsp)               /* varargs vector count          */
+        movq    %r10, 56(%rsp)               /* static chain (nested funcs)   */
+        cmpb    $1, mockitnow_vector_mode(%rip) /* which vector width?        */
+        ja      .Lsave_zmm\@                   /* 2: AVX-512                    */
+        je      .Lsave_ymm\@                   /* 1: AVX                        */
+        movaps  %xmm0, VEC+0*64(%rsp)        /* 0: SSE only, xmm0..xmm7       */
+        movaps  %xmm1, VEC+1*64(%rsp)
+        movaps  %xmm2, VEC+2*64(%rsp)
+        movaps  %xmm3, VEC+3*64(%rsp)
+        movaps  %xmm4, VEC+4*64(%rsp)
+        movaps  %xmm5, VEC+5*64(%rsp)
+        movaps  %xmm6, VEC+6*64(%rsp)
+        movaps  %xmm7, VEC+7*64(%rsp)
+        jmp     .Lcall\@
+.Lsave_ymm\@:
+        vmovaps %ymm0, VEC+0*64(%rsp)        /* full 256-bit argument regs    */
+        vmovaps %ymm1, VEC+1*64(%rsp)
+        vmovaps %ymm2, VEC+2*64(%rsp)
+        vmovaps %ymm3, VEC+3*64(%rsp)
+        vmovaps %ymm4, VEC+4*64(%rsp)
+        vmovaps %ymm5, VEC+5*64(%rsp)
+        vmovaps %ymm6, VEC+6*64(%rsp)
+        vmovaps %ymm7, VEC+7*64(%rsp)
+        jmp     .Lcall\@
+.Lsave_zmm\@:
+        vmovaps %zmm0, VEC+0*64(%rsp)        /* full 512-bit argument regs    */
+        vmovaps %zmm1, VEC+1*64(%rsp)
+        vmovaps %zmm2, VEC+2*64(%rsp)
+        vmovaps %zmm3, VEC+3*64(%rsp)
+        vmovaps %zmm4, VEC+4*64(%rsp)
+        vmovaps %zmm5, VEC+5*64(%rsp)
+        vmovaps %zmm6, VEC+6*64(%rsp)
+        vmovaps %zmm7, VEC+7*64(%rsp)
+.Lcall\@:
+        .endm
+
+        .macro  RESTORE_ARGS
+        cmpb    $1, mockitnow_vector_mode(%rip) /* restore the same width     */
+        ja      .Lload_zmm\@
+        je      .Lload_ymm\@
+        movaps  VEC+0*64(%rsp), %xmm0        /* SSE: xmm0..xmm7 back          */
+        movaps  VEC+1*64(%rsp), %xmm1
+        movaps  VEC+2*64(%rsp), %xmm2
+        movaps  VEC+3*64(%rsp), %xmm3
+        movaps  VEC+4*64(%rsp), %xmm4
+        movaps  VEC+5*64(%rsp), %xmm5
+        movaps  VEC+6*64(%rsp), %xmm6
+        movaps  VEC+7*64(%rsp), %xmm7
+        jmp     .Lgprs\@
+.Lload_ymm\@:
+        vmovaps VEC+0*64(%rsp), %ymm0        /* AVX: ymm0..ymm7 back          */
+        vmovaps VEC+1*64(%rsp), %ymm1
+        vmovaps VEC+2*64(%rsp), %ymm2
+        vmovaps VEC+3*64(%rsp), %ymm3
+        vmovaps VEC+4*64(%rsp), %ymm4
+        vmovaps VEC+5*64(%rsp), %ymm5
+        vmovaps VEC+6*64(%rsp), %ymm6
+        vmovaps VEC+7*64(%rsp), %ymm7
+        jmp     .Lgprs\@
+.Lload_zmm\@:
+        vmovaps VEC+0*64(%rsp), %zmm0        /* AVX-512: zmm0..zmm7 back      */
+        vmovaps VEC+1*64(%rsp), %zmm1
+        vmovaps VEC+2*64(%rsp), %zmm2
+        vmovaps VEC+3*64(%rsp), %zmm3
+        vmovaps VEC+4*64(%rsp), %zmm4
+        vmovaps VEC+5*64(%rsp), %zmm5
+        vmovaps VEC+6*64(%rsp), %zmm6
+        vmovaps VEC+7*64(%rsp), %zmm7
+.Lgprs\@:
+        movq    0(%rsp), %rdi                /* integer arguments back        */
+        movq    8(%rsp), %rsi
+        movq    16(%rsp), %rdx
+        movq    24(%rsp), %rcx
+        movq    32(%rsp), %r8
+        movq    40(%rsp), %r9
+        movq    48(%rsp), %rax               /* varargs count back            */
+        movq    56(%rsp), %r10               /* static chain back             */
+        .endm
+
         .text
         .globl  __fentry__
         .type   __fentry__, @function
@@ -52,90 +141,12 @@ __fentry__:
         .cfi_def_cfa_register %rbp
         andq    $-64, %rsp                   /* align for aligned vector moves*/
         subq    $SAVE_SIZE, %rsp             /* room for the saved block      */
-        movq    %rdi, 0(%rsp)                /* 1st integer argument          */
-        movq    %rsi, 8(%rsp)                /* 2nd integer argument          */
-        movq    %rdx, 16(%rsp)               /* 3rd (also 2nd return reg)     */
-        movq    %rcx, 24(%rsp)               /* 4th integer argument          */
-        movq    %r8, 32(%rsp)                /* 5th integer argument          */
-        movq    %r9, 40(%rsp)                /* 6th integer argument          */
-        movq    %rax, 48(%rsp)               /* varargs vector count          */
-        movq    %r10, 56(%rsp)               /* static chain (nested funcs)   */
-        cmpb    $1, mockitnow_vector_mode(%rip) /* which vector width?        */
-        ja      .Lsave_zmm                   /* 2: AVX-512                    */
-        je      .Lsave_ymm                   /* 1: AVX                        */
-        movaps  %xmm0, VEC+0*64(%rsp)        /* 0: SSE only, xmm0..xmm7       */
-        movaps  %xmm1, VEC+1*64(%rsp)
-        movaps  %xmm2, VEC+2*64(%rsp)
-        movaps  %xmm3, VEC+3*64(%rsp)
-        movaps  %xmm4, VEC+4*64(%rsp)
-        movaps  %xmm5, VEC+5*64(%rsp)
-        movaps  %xmm6, VEC+6*64(%rsp)
-        movaps  %xmm7, VEC+7*64(%rsp)
-        jmp     .Lcall
-.Lsave_ymm:
-        vmovaps %ymm0, VEC+0*64(%rsp)        /* full 256-bit argument regs    */
-        vmovaps %ymm1, VEC+1*64(%rsp)
-        vmovaps %ymm2, VEC+2*64(%rsp)
-        vmovaps %ymm3, VEC+3*64(%rsp)
-        vmovaps %ymm4, VEC+4*64(%rsp)
-        vmovaps %ymm5, VEC+5*64(%rsp)
-        vmovaps %ymm6, VEC+6*64(%rsp)
-        vmovaps %ymm7, VEC+7*64(%rsp)
-        jmp     .Lcall
-.Lsave_zmm:
-        vmovaps %zmm0, VEC+0*64(%rsp)        /* full 512-bit argument regs    */
-        vmovaps %zmm1, VEC+1*64(%rsp)
-        vmovaps %zmm2, VEC+2*64(%rsp)
-        vmovaps %zmm3, VEC+3*64(%rsp)
-        vmovaps %zmm4, VEC+4*64(%rsp)
-        vmovaps %zmm5, VEC+5*64(%rsp)
-        vmovaps %zmm6, VEC+6*64(%rsp)
-        vmovaps %zmm7, VEC+7*64(%rsp)
-.Lcall:
+        SAVE_ARGS
         movq    8(%rbp), %rdi                /* arg 1: site (our return addr) */
         movq    %rsp, %rsi                   /* arg 2: the saved block        */
         call    mockitnow_dispatch           /* C++: null or a target address */
         movq    %rax, 64(%rsp)               /* keep the answer               */
-        cmpb    $1, mockitnow_vector_mode(%rip) /* restore the same width     */
-        ja      .Lload_zmm
-        je      .Lload_ymm
-        movaps  VEC+0*64(%rsp), %xmm0        /* SSE: xmm0..xmm7 back          */
-        movaps  VEC+1*64(%rsp), %xmm1
-        movaps  VEC+2*64(%rsp), %xmm2
-        movaps  VEC+3*64(%rsp), %xmm3
-        movaps  VEC+4*64(%rsp), %xmm4
-        movaps  VEC+5*64(%rsp), %xmm5
-        movaps  VEC+6*64(%rsp), %xmm6
-        movaps  VEC+7*64(%rsp), %xmm7
-        jmp     .Lgprs
-.Lload_ymm:
-        vmovaps VEC+0*64(%rsp), %ymm0        /* AVX: ymm0..ymm7 back          */
-        vmovaps VEC+1*64(%rsp), %ymm1
-        vmovaps VEC+2*64(%rsp), %ymm2
-        vmovaps VEC+3*64(%rsp), %ymm3
-        vmovaps VEC+4*64(%rsp), %ymm4
-        vmovaps VEC+5*64(%rsp), %ymm5
-        vmovaps VEC+6*64(%rsp), %ymm6
-        vmovaps VEC+7*64(%rsp), %ymm7
-        jmp     .Lgprs
-.Lload_zmm:
-        vmovaps VEC+0*64(%rsp), %zmm0        /* AVX-512: zmm0..zmm7 back      */
-        vmovaps VEC+1*64(%rsp), %zmm1
-        vmovaps VEC+2*64(%rsp), %zmm2
-        vmovaps VEC+3*64(%rsp), %zmm3
-        vmovaps VEC+4*64(%rsp), %zmm4
-        vmovaps VEC+5*64(%rsp), %zmm5
-        vmovaps VEC+6*64(%rsp), %zmm6
-        vmovaps VEC+7*64(%rsp), %zmm7
-.Lgprs:
-        movq    0(%rsp), %rdi                /* integer arguments back        */
-        movq    8(%rsp), %rsi
-        movq    16(%rsp), %rdx
-        movq    24(%rsp), %rcx
-        movq    32(%rsp), %r8
-        movq    40(%rsp), %r9
-        movq    48(%rsp), %rax               /* varargs count back            */
-        movq    56(%rsp), %r10               /* static chain back             */
+        RESTORE_ARGS
         movq    64(%rsp), %r11               /* r11: scratch, never an arg    */
         testq   %r11, %r11                   /* redirect?                     */
         jnz     .Lredirect
@@ -153,5 +164,68 @@ __fentry__:
         jmp     *%r11                        /* tail-jump to the typed mock   */
         .cfi_endproc
         .size   __fentry__, .-__fentry__
+
+
+/* The fast redirect (Mocker::SetFastRedirect, PATCHABLE pads only): while a
+ * registration opted in, its pad holds `jmp mockitnow_fast_stubs + 16*k`
+ * instead of `call __fentry__`. Nothing is pushed, so the stack is exactly
+ * the function's entry state: 0(%rsp) = return address into the caller. A
+ * mock reached from here returns straight to the caller, and the caller's
+ * `call` is matched by the mock's `ret` (the return-stack predictor stays
+ * in step); the real body is reached by a jump to the site (pad + 5).
+ *
+ * Stub k (16 bytes each, MOCKITNOW_FAST_STUBS of them, pre-assembled here,
+ * so no code is generated at run time and W^X holds): load k, jump to the
+ * common entry. r11 is the only register free at a function's entry. */
+#define MOCKITNOW_FAST_STUBS 256
+
+        .globl  mockitnow_fast_stubs
+        .hidden mockitnow_fast_stubs
+        .type   mockitnow_fast_stubs, @function
+        .p2align 4
+mockitnow_fast_stubs:
+        .cfi_startproc                       /* one FDE: CFA = rsp + 8 in all */
+        .set    stub_index, 0
+        .rept   MOCKITNOW_FAST_STUBS
+        .p2align 4                           /* stub k at 16*k                */
+        movl    $stub_index, %r11d           /* k: which slot (6 bytes)       */
+        jmp     mockitnow_fast_entry         /* the common fast path (5)      */
+        .set    stub_index, stub_index + 1
+        .endr
+        .cfi_endproc
+        .size   mockitnow_fast_stubs, .-mockitnow_fast_stubs
+
+/* The common fast path. r11d = slot index; every argument register is the
+ * caller's. Saves them like __fentry__'s slow path, asks
+ * mockitnow_fast_dispatch(k, saved) where to go (the mock's trampoline, or
+ * the function's site = the real body just after the pad), restores them
+ * bit for bit and tail-jumps there with the caller's return address on top
+ * of the stack, untouched. */
+        .globl  mockitnow_fast_entry
+        .hidden mockitnow_fast_entry
+        .type   mockitnow_fast_entry, @function
+        .p2align 4
+mockitnow_fast_entry:
+        .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
+        pushq   %rbp                         /* frame for the unwinder        */
+        .cfi_adjust_cfa_offset 8
+        .cfi_rel_offset %rbp, 0
+        movq    %rsp, %rbp                   /* rbp = frame base              */
+        .cfi_def_cfa_register %rbp
+        andq    $-64, %rsp                   /* align for aligned vector moves*/
+        subq    $SAVE_SIZE, %rsp             /* room for the saved block      */
+        SAVE_ARGS
+        movl    %r11d, %edi                  /* arg 1: the slot index         */
+        movq    %rsp, %rsi                   /* arg 2: the saved block        */
+        call    mockitnow_fast_dispatch      /* C++: the address to go to     */
+        movq    %rax, 64(%rsp)               /* keep the answer               */
+        RESTORE_ARGS
+        movq    64(%rsp), %r11               /* r11: scratch, never an arg    */
+        leave                                /* rsp -> return into the caller */
+        .cfi_def_cfa %rsp, 8
+        .cfi_restore %rbp
+        jmp     *%r11                        /* mock or body; ret -> caller   */
+        .cfi_endproc
+        .size   mockitnow_fast_entry, .-mockitnow_fast_entry
 
         .section .note.GNU-stack,"",@progbits

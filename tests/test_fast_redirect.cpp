@@ -1,0 +1,262 @@
+// The fast redirect (Mocker::SetFastRedirect): a registered PATCHABLE pad
+// becomes `jmp` to a pre-assembled stub (x86-64), the mock returns straight
+// to its caller, and every answer and rule stays what it is without it.
+// Built in every configuration (gcc and clang, -O0 and -O2) over its own
+// PATCHABLE code under test (tests/CMakeLists.txt); on i386 the option is
+// accepted and the pad is armed the ordinary way.
+#include <atomic>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "cut/fast.h"
+#include "pad_support.h"
+#include "test_support.h"
+
+extern "C" void __fentry__();
+
+namespace {
+
+using pad_support::IsNopPad;
+using pad_support::Pad;
+
+const unsigned char* PadOf(int (*fn)(int)) { return Pad(reinterpret_cast<const void*>(fn)); }
+
+constexpr bool k64 = sizeof(void*) == 8;
+
+// Where the armed pad goes: e9 (jmp) or e8 (call), and to what.
+struct PadForm {
+  unsigned char opcode;
+  const unsigned char* to;
+};
+PadForm FormOf(const unsigned char* pad) {
+  std::int32_t rel;
+  std::memcpy(&rel, pad + 1, 4);
+  return {pad[0], pad + 5 + rel};
+}
+
+}  // namespace
+
+TEST(FastRedirect, PadBecomesAJumpAndTheMockAnswers) {
+  const unsigned char* pad = PadOf(&Fast::Triple);
+  ASSERT_TRUE(IsNopPad(pad)) << "code under test is not built PATCHABLE";
+  unsigned char before[5];
+  std::memcpy(before, pad, 5);
+  {
+    MockItNow::Mocker mocker;
+    mocker.SetFastRedirect(true);
+    REGISTER(Fast::Triple).DefaultReturn(42);
+    const PadForm form = FormOf(pad);
+    if (k64) {
+      EXPECT_EQ(form.opcode, 0xe9) << "the pad should be a jmp to a fast stub";
+      EXPECT_NE(form.to, reinterpret_cast<const unsigned char*>(&__fentry__));
+    } else {
+      EXPECT_EQ(form.opcode, 0xe8) << "i386: the ordinary call to the hook";
+    }
+    EXPECT_EQ(Fast::Triple(5), 42);
+    EXPECT_EQ(Fast::CallTriple(5), 42);
+    EXPECT_EQ(mocker.CallCount(&Fast::Triple), 2u);
+  }
+  EXPECT_EQ(std::memcmp(pad, before, 5), 0) << "the NOPs should be back";
+  EXPECT_EQ(Fast::Triple(5), 16);
+}
+
+TEST(FastRedirect, OffByDefaultAndPerMocker) {
+  const unsigned char* pad = PadOf(&Fast::Triple);
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Fast::Triple).DefaultReturn(1);
+    EXPECT_EQ(pad[0], 0xe8) << "without SetFastRedirect: the call to the hook";
+    EXPECT_EQ(Fast::Triple(2), 1);
+  }
+  {
+    MockItNow::Mocker mocker;
+    mocker.SetFastRedirect(true);
+    mocker.SetFastRedirect(false);
+    REGISTER(Fast::Triple).DefaultReturn(1);
+    EXPECT_EQ(pad[0], 0xe8);
+  }
+}
+
+TEST(FastRedirect, RecordReplayArgumentsAndTheStackArgument) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple);
+  REGISTER(Fast::Sum);
+  REGISTER(Fast::Scale);
+  RECORD {
+    EXPECT_RETURN(Fast::Triple(3), 100);
+    EXPECT_RETURN(Fast::Sum(1, 2, 3, 4, 5, 6, 7), -7);
+    EXPECT_RETURN(Fast::Scale(1.5, -0.0), 2.25);
+    EXPECT_RETURN(Fast::Triple(4), 200);
+  }
+  REPLAY {
+    EXPECT_EQ(Fast::Triple(3), 100);
+    EXPECT_EQ(Fast::Sum(1, 2, 3, 4, 5, 6, 7), -7);
+    EXPECT_EQ(Fast::Scale(1.5, -0.0), 2.25);
+    EXPECT_EQ(Fast::CallTriple(4), 200);
+  }
+}
+
+TEST(FastRedirect, FloatingPointArgumentsReachAnInvokedCallable) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  double seen_a = 0, seen_b = 0;
+  REGISTER(Fast::Scale).DefaultInvoke([&](double a, double b) {
+    seen_a = a;
+    seen_b = b;
+    return a + b;
+  });
+  EXPECT_EQ(Fast::Scale(0.1, 1e300), 0.1 + 1e300);
+  EXPECT_EQ(seen_a, 0.1);
+  EXPECT_EQ(seen_b, 1e300);
+}
+
+TEST(FastRedirect, ExceptionsThrownByTheMockReachTheCaller) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Checked).DefaultThrow(std::runtime_error("mocked"));
+  REGISTER(Fast::Triple);
+  try {
+    Fast::Checked(1);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "mocked");
+  }
+  RECORD { MOCKITNOW_EXPECT_THROW(Fast::Triple(1), std::logic_error("recorded")); }
+  REPLAY {
+    EXPECT_THROW(Fast::CallTriple(1), std::logic_error);
+  }
+}
+
+TEST(FastRedirect, CallThroughRunsTheRealBodyAfterThePad) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultCallOriginal();
+  REGISTER(Fast::Checked).DefaultCallOriginal();
+  EXPECT_EQ(Fast::Triple(5), 16);
+  EXPECT_EQ(Fast::Checked(3), 3);
+  EXPECT_THROW(Fast::Checked(-1), std::invalid_argument);  // the real body throws
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 1u);
+  auto spy = SPY(Fast::Sum);
+  EXPECT_EQ(Fast::Sum(1, 1, 1, 1, 1, 1, 1), 7);
+  EXPECT_EQ(spy.CallCount(), 1u);
+}
+
+TEST(FastRedirect, AnotherThreadRunsTheRealBody) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultReturn(42);
+  int other = 0;
+  std::thread t([&] { other = Fast::Triple(5); });
+  t.join();
+  EXPECT_EQ(other, 16);
+  EXPECT_EQ(Fast::Triple(5), 42);
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 1u);
+}
+
+TEST(FastRedirect, InterceptAllThreadsStillReachesTheMocker) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultReturn(42);
+  mocker.InterceptAllThreads(true);
+  int other = 0;
+  std::thread t([&] { other = Fast::Triple(5); });
+  t.join();
+  EXPECT_EQ(other, 42);
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 1u);
+}
+
+TEST(FastRedirect, APadArmedOrdinarilyStaysACall) {
+  // A second Mocker on another thread registered the function first: the
+  // pad is a call, and this Mocker's fast request falls back to it.
+  const unsigned char* pad = PadOf(&Fast::Triple);
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  std::atomic<int> phase{0};
+  std::thread t([&] {
+    MockItNow::Mocker theirs;
+    theirs.Register(&Fast::Triple, "Fast::Triple").DefaultReturn(7);
+    phase = 1;
+    while (phase.load() != 2) std::this_thread::yield();
+    EXPECT_EQ(Fast::Triple(1), 7);
+  });
+  while (phase.load() != 1) std::this_thread::yield();
+  REGISTER(Fast::Triple).DefaultReturn(42);
+  EXPECT_EQ(pad[0], 0xe8);
+  EXPECT_EQ(Fast::Triple(1), 42);
+  phase = 2;
+  t.join();
+  EXPECT_EQ(Fast::Triple(1), 42);
+}
+
+// Registering and ending while 4 threads call the function, under the
+// default rule (only the Mocker's thread is intercepted): every call of the
+// Mocker's thread is mocked and counted, every call of the others runs the
+// real body. Patching a pad while other threads run the function is safe
+// only for a single-instruction pad (clang, x86-64): gcc's five NOPs are the
+// documented "register before other threads can run it" case.
+TEST(FastRedirect, RegisterAndEndWhileFourThreadsCall) {
+  const unsigned char* pad = PadOf(&Fast::Triple);
+  if (!pad_support::IsSingleNopPad(pad))
+    GTEST_SKIP() << "a multi-NOP pad (gcc, or clang on i386) is only patched while no "
+                    "other thread can run it (docs/performance.md)";
+  std::atomic<bool> stop{false};
+  std::atomic<long> real{0}, wrong{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      int i = t;
+      while (!stop.load(std::memory_order_relaxed)) {
+        const int r = Fast::CallTriple(i);
+        if (r == 3 * i + 1)
+          real.fetch_add(1, std::memory_order_relaxed);
+        else
+          wrong.fetch_add(1, std::memory_order_relaxed);
+        i = (i + 7) & 0xffff;
+      }
+    });
+  }
+  constexpr int kRounds = 300, kCalls = 200;
+  long mocked = 0, unmocked = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    {
+      MockItNow::Mocker mocker;
+      mocker.SetFastRedirect(true);
+      REGISTER(Fast::Triple).DefaultReturn(-1);
+      if (k64) EXPECT_EQ(pad[0], 0xe9);
+      for (int c = 0; c < kCalls; ++c) mocked += Fast::CallTriple(c) == -1;
+      EXPECT_EQ(mocker.CallCount(&Fast::Triple), static_cast<unsigned>(kCalls));
+    }
+    unmocked += Fast::CallTriple(round) == 3 * round + 1;
+  }
+  stop = true;
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(mocked, long{kRounds} * kCalls);
+  EXPECT_EQ(unmocked, kRounds);
+  EXPECT_EQ(wrong.load(), 0);
+  EXPECT_GT(real.load(), 0);
+}
+
+TEST(FastRedirect, AnotherMockerRegistersAFastArmedFunction) {
+  // This Mocker armed the pad fast; a Mocker on another thread registers
+  // the same function (it recognises the jump as an armed pad) and answers
+  // its own thread's calls through the slot's ordinary dispatch.
+  const unsigned char* pad = PadOf(&Fast::Triple);
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultReturn(42);
+  if (k64) EXPECT_EQ(pad[0], 0xe9);
+  int other = 0;
+  std::thread t([&] {
+    MockItNow::Mocker theirs;
+    theirs.Register(&Fast::Triple, "Fast::Triple").DefaultReturn(7);
+    other = Fast::Triple(1);
+  });
+  t.join();
+  EXPECT_EQ(other, 7);
+  EXPECT_EQ(Fast::Triple(1), 42);
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 1u);
+}
