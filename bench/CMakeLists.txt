@@ -7,6 +7,7 @@
 #   idle       -pg -mfentry                              (BM_Idle, BM_ActiveUnmocked)
 #   patch      -fpatchable-function-entry=5 (PATCHABLE)  (BM_IdlePatchable)
 #   mocked     -pg -mfentry                              (BM_MockedReturn, BM_Replay*, BM_Spy)
+#   fast       PATCHABLE, registered with SetFastRedirect (BM_MockedReturnFast)
 # The workload (src/workload.cpp) is compiled four times the same way, plus
 # -finstrument-functions with empty hooks (src/cyg_hooks.cpp, uninstrumented).
 # The peers (src/peer_*.cpp, uninstrumented): Google Mock, HippoMocks and
@@ -72,6 +73,7 @@ bench_variant(mocked FENTRY KEEP_INLINING)
 bench_variant(cyg CYG)
 bench_variant(idle_policy FENTRY)
 bench_variant(patch_policy PATCHABLE)
+bench_variant(fast PATCHABLE KEEP_INLINING)
 
 # 1000 instrumented functions for BM_ActiveUnmocked.
 add_library(bench_many STATIC ${_src}/many.cpp)
@@ -91,6 +93,6 @@ target_link_libraries(bench_peers PRIVATE trompeloeil::trompeloeil benchmark::be
 add_executable(mockitnow_bench ${_src}/bench_main.cpp)
 target_include_directories(mockitnow_bench PRIVATE ${_src})
 target_link_libraries(mockitnow_bench PRIVATE
-  bench_plain bench_idle bench_patch bench_mocked bench_cyg bench_idle_policy bench_patch_policy
+  bench_plain bench_idle bench_patch bench_mocked bench_cyg bench_idle_policy bench_patch_policy bench_fast
   bench_many bench_plain_helpers bench_peers
   MockItNow::MockItNow GTest::gmock benchmark::benchmark)

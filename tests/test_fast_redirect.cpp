@@ -226,7 +226,9 @@ TEST(FastRedirect, RegisterAndEndWhileFourThreadsCall) {
       MockItNow::Mocker mocker;
       mocker.SetFastRedirect(true);
       REGISTER(Fast::Triple).DefaultReturn(-1);
-      if (k64) EXPECT_EQ(pad[0], 0xe9);
+      if (k64) {
+        EXPECT_EQ(pad[0], 0xe9);
+      }
       for (int c = 0; c < kCalls; ++c) mocked += Fast::CallTriple(c) == -1;
       EXPECT_EQ(mocker.CallCount(&Fast::Triple), static_cast<unsigned>(kCalls));
     }
@@ -248,7 +250,9 @@ TEST(FastRedirect, AnotherMockerRegistersAFastArmedFunction) {
   MockItNow::Mocker mocker;
   mocker.SetFastRedirect(true);
   REGISTER(Fast::Triple).DefaultReturn(42);
-  if (k64) EXPECT_EQ(pad[0], 0xe9);
+  if (k64) {
+    EXPECT_EQ(pad[0], 0xe9);
+  }
   int other = 0;
   std::thread t([&] {
     MockItNow::Mocker theirs;

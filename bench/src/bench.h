@@ -18,6 +18,7 @@ BENCH_DECLARE_VARIANT(mocked)
 BENCH_DECLARE_VARIANT(cyg)
 BENCH_DECLARE_VARIANT(idle_policy)
 BENCH_DECLARE_VARIANT(patch_policy)
+BENCH_DECLARE_VARIANT(fast)
 
 // The free function HippoMocks patches (peer_subject.cpp, uninstrumented).
 int Subject_hippo(int x);

@@ -102,6 +102,29 @@ void BM_MockedReturn(benchmark::State& state) {
 }
 BENCHMARK(BM_MockedReturn);
 
+// The same over a PATCHABLE pad registered with SetFastRedirect(true): the
+// pad jumps to a fast stub, and the mock returns straight to this loop.
+void BM_MockedReturnFast(benchmark::State& state) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  mocker.Register(&Subject_fast, "Subject_fast").DefaultReturn(42);
+  int x = 1;
+  x = Subject_fast(x);  // warm up
+  if (x != 42) {
+    state.SkipWithError("the fast mock did not return 42");
+    return;
+  }
+  const unsigned long long a0 = g_allocations.load();
+  for (auto _ : state) {
+    x = Subject_fast(x);
+    benchmark::DoNotOptimize(x);
+  }
+  state.counters["allocs_per_call"] =
+      static_cast<double>(g_allocations.load() - a0) / static_cast<double>(state.iterations());
+  if (x != 42) state.SkipWithError("the fast mock did not return 42");
+}
+BENCHMARK(BM_MockedReturnFast);
+
 // REPLAY of kReplayCalls recorded calls; manual time = replay only, per call.
 void Replay(benchmark::State& state, bool ignore_args, int calls = kReplayCalls,
             bool ordered = true) {
