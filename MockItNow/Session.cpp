@@ -356,7 +356,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(u
       return r->target;
     }
   }
-  void* site = const_cast<unsigned char*>(slot.site);
+  void* site = const_cast<unsigned char*>(slot.site.load(std::memory_order_relaxed));
   void* target = mockitnow_dispatch(site, saved);
   return target ? target : site;
 }

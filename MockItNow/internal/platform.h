@@ -91,9 +91,9 @@ void DisarmPad(const unsigned char* pad);
 class Session;
 struct Registration;
 struct FastSlot {
-  const unsigned char* site = nullptr;      // bound once, never changed
-  std::atomic<Session*> owner{nullptr};     // the session answering directly
-  std::atomic<Registration*> reg{nullptr};  // its registration (owner's thread only)
+  std::atomic<const unsigned char*> site{nullptr};  // bound once, never changed
+  std::atomic<Session*> owner{nullptr};             // the session answering directly
+  std::atomic<Registration*> reg{nullptr};          // its registration (owner's thread only)
 };
 // Like ArmPad(), but writes the jump form when this port has stubs, the pad
 // is not armed yet, a stub slot is free and within reach; `*fast` says

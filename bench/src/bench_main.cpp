@@ -86,42 +86,32 @@ BENCHMARK(BM_ActiveUnmocked_1reg);
 
 // ---- mocked calls -------------------------------------------------------------
 
-void BM_MockedReturn(benchmark::State& state) {
+// REGISTER(F).DefaultReturn(42), then F in a dependent chain. A template,
+// so the loop calls F directly, as code under test would.
+template <int (*F)(int)>
+void MockedReturn(benchmark::State& state, const char* name, bool fast) {
   MockItNow::Mocker mocker;
-  mocker.Register(&Subject_mocked, "Subject_mocked").DefaultReturn(42);
+  mocker.SetFastRedirect(fast);
+  mocker.Register(F, name).DefaultReturn(42);
   int x = 1;
-  x = Subject_mocked(x);  // warm up
+  x = F(x);  // warm up
   const unsigned long long a0 = g_allocations.load();
   for (auto _ : state) {
-    x = Subject_mocked(x);
+    x = F(x);
     benchmark::DoNotOptimize(x);
   }
   state.counters["allocs_per_call"] =
       static_cast<double>(g_allocations.load() - a0) / static_cast<double>(state.iterations());
   if (x != 42) state.SkipWithError("the mock did not return 42");
 }
+void BM_MockedReturn(benchmark::State& state) {
+  MockedReturn<&Subject_mocked>(state, "Subject_mocked", false);
+}
 BENCHMARK(BM_MockedReturn);
-
 // The same over a PATCHABLE pad registered with SetFastRedirect(true): the
 // pad jumps to a fast stub, and the mock returns straight to this loop.
 void BM_MockedReturnFast(benchmark::State& state) {
-  MockItNow::Mocker mocker;
-  mocker.SetFastRedirect(true);
-  mocker.Register(&Subject_fast, "Subject_fast").DefaultReturn(42);
-  int x = 1;
-  x = Subject_fast(x);  // warm up
-  if (x != 42) {
-    state.SkipWithError("the fast mock did not return 42");
-    return;
-  }
-  const unsigned long long a0 = g_allocations.load();
-  for (auto _ : state) {
-    x = Subject_fast(x);
-    benchmark::DoNotOptimize(x);
-  }
-  state.counters["allocs_per_call"] =
-      static_cast<double>(g_allocations.load() - a0) / static_cast<double>(state.iterations());
-  if (x != 42) state.SkipWithError("the fast mock did not return 42");
+  MockedReturn<&Subject_fast>(state, "Subject_fast", true);
 }
 BENCHMARK(BM_MockedReturnFast);
 

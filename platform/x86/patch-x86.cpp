@@ -66,11 +66,13 @@ struct Patch {
 // that function's site there, never another function's.
 constexpr int kFastStubs = 256;  // MOCKITNOW_FAST_STUBS in the .S
 FastSlot g_fast_slots[kFastStubs];
+#if defined(__x86_64__)  // i386 has no stubs: ArmPadFast arms the ordinary way
 int g_fast_bound = 0;                             // slots bound so far
 std::map<const Byte*, int>& FastSlotOfPad() {     // pad -> its slot, for good
   static auto* m = new std::map<const Byte*, int>;
   return *m;
 }
+#endif
 
 std::mutex& Mutex() {
   static std::mutex m;
@@ -216,7 +218,7 @@ bool ArmPadFast(const EntryInfo& info, bool* fast, std::string* error) {
     const Byte* stub = k >= 0 ? mockitnow_fast_stubs + 16 * k : nullptr;
     if (stub && Reachable(site, stub)) {
       if (it == slots.end()) {
-        g_fast_slots[k].site = site;
+        g_fast_slots[k].site.store(site, std::memory_order_relaxed);  // before the jmp
         slots.emplace(pad, k);
         ++g_fast_bound;
       }

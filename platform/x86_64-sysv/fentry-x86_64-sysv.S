@@ -65,6 +65,19 @@
 .Lcall\@:
         .endm
 
+/* ENTER_AND_SAVE: at a function's entry state (CFA = rsp + 8), build an rbp
+ * frame the unwinder follows, align it and SAVE_ARGS into the block. */
+        .macro  ENTER_AND_SAVE
+        pushq   %rbp                         /* frame for the unwinder        */
+        .cfi_adjust_cfa_offset 8
+        .cfi_rel_offset %rbp, 0
+        movq    %rsp, %rbp                   /* rbp = frame base              */
+        .cfi_def_cfa_register %rbp
+        andq    $-64, %rsp                   /* align for aligned vector moves*/
+        subq    $SAVE_SIZE, %rsp             /* room for the saved block      */
+        SAVE_ARGS
+        .endm
+
         .macro  RESTORE_ARGS
         cmpb    $1, mockitnow_vector_mode(%rip) /* restore the same width     */
         ja      .Lload_zmm\@
@@ -134,14 +147,7 @@ __fentry__:
         ret                                  /* no: straight into the body    */
 
 .Lslow:
-        pushq   %rbp                         /* frame for the unwinder        */
-        .cfi_adjust_cfa_offset 8
-        .cfi_rel_offset %rbp, 0
-        movq    %rsp, %rbp                   /* rbp = frame base              */
-        .cfi_def_cfa_register %rbp
-        andq    $-64, %rsp                   /* align for aligned vector moves*/
-        subq    $SAVE_SIZE, %rsp             /* room for the saved block      */
-        SAVE_ARGS
+        ENTER_AND_SAVE
         movq    8(%rbp), %rdi                /* arg 1: site (our return addr) */
         movq    %rsp, %rsi                   /* arg 2: the saved block        */
         call    mockitnow_dispatch           /* C++: null or a target address */
@@ -207,14 +213,7 @@ mockitnow_fast_stubs:
         .p2align 4
 mockitnow_fast_entry:
         .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
-        pushq   %rbp                         /* frame for the unwinder        */
-        .cfi_adjust_cfa_offset 8
-        .cfi_rel_offset %rbp, 0
-        movq    %rsp, %rbp                   /* rbp = frame base              */
-        .cfi_def_cfa_register %rbp
-        andq    $-64, %rsp                   /* align for aligned vector moves*/
-        subq    $SAVE_SIZE, %rsp             /* room for the saved block      */
-        SAVE_ARGS
+        ENTER_AND_SAVE
         movl    %r11d, %edi                  /* arg 1: the slot index         */
         movq    %rsp, %rsi                   /* arg 2: the saved block        */
         call    mockitnow_fast_dispatch      /* C++: the address to go to     */
