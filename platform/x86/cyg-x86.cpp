@@ -368,6 +368,14 @@ bool ArmPad(const EntryInfo&, std::string* error) {
 }
 void DisarmPad(const unsigned char*) {}
 bool IsArmedPad(const unsigned char*) { return false; }
+// Nor is there a fast redirect (it patches pads): SetFastRedirect changes nothing.
+bool ArmPadFast(const EntryInfo& info, bool* fast, std::string* error) {
+  *fast = false;
+  return ArmPad(info, error);
+}
+void BindFast(const unsigned char*, Registration*, Session*) {}
+void UnbindFast(const unsigned char*, const Registration*) {}
+FastSlot* FastSlots() { return nullptr; }
 
 const char* PlatformName() { return mockitnow_cyg_abi_name; }
 
