@@ -110,6 +110,26 @@ function(mockitnow_instrument target)
     list(APPEND _gnu_flags -fno-inline-functions -fno-inline-small-functions
                            -fno-inline-functions-called-once)
     list(APPEND _clang_flags -finline-hint-functions)
+    # Out of line is not enough: a caller that can see the callee's body
+    # may still delete a call whose result it does not use, merge two calls
+    # with the same arguments, fold a constant return or drop the landing
+    # pad around a callee it proved cannot throw. The hook is added after
+    # those decisions, so the mock never hears of the call. gcc's
+    # live-patching level inline-clone turns off exactly the
+    # inter-procedural analyses that learn from a body (pure-const,
+    # ipa-cp/vrp/bit-cp, ipa-ra, modref...) and keeps inlining of what is
+    # declared inline (inline-only-static would stop std::vector's members
+    # being inlined); -fno-ipa-sra stops the .isra clones it still allows.
+    # clang has no such switch, so its functions are made
+    # interposable (as if a shared library could replace them), which
+    # forbids the same analyses. Calls stay direct when the code is linked
+    # into an executable. (Not for gcc: there -fPIC would turn an
+    # always_inline function that is not declared inline into a compile
+    # error, and gcc refuses -fpic with -mfentry on i386.) Neither stops a
+    # caller dropping the landing pad around a callee that cannot throw:
+    # clang decides that in its front end, gcc in a local pass.
+    list(APPEND _gnu_flags -flive-patching=inline-clone -fno-ipa-sra)
+    list(APPEND _clang_flags -fPIC -fsemantic-interposition)
   endif()
   list(APPEND _flags -fno-lto)
   if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND "GNU" IN_LIST _ids AND

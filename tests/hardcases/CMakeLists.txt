@@ -86,8 +86,13 @@ else()
 endif()
 add_library(hc_cut_hazards_plain STATIC cut/hz_plain.cpp)  # not instrumented
 target_include_directories(hc_cut_hazards_plain PUBLIC ${_hc_dir} ${_hc_dir}/..)
+# The same shapes under the default inlining policy: every call is kept.
+add_library(hc_cut_hazards_policy STATIC cut/hz_policy.cpp)
+target_include_directories(hc_cut_hazards_policy PUBLIC ${_hc_dir} ${_hc_dir}/..)
+mockitnow_test_instrument(hc_cut_hazards_policy)
+set_source_files_properties(cut/hz_policy.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 mockitnow_add_gtest(test_hc_hazards SOURCES test_hazards.cpp
-  LIBS hc_cut_hazards hc_cut_hazards_plain LABELS hardcases)
+  LIBS hc_cut_hazards hc_cut_hazards_plain hc_cut_hazards_policy LABELS hardcases)
 
 # Identical code folding by the linker: gold --icf=all folds functions in
 # their own sections even when the compiler did not, so two registered

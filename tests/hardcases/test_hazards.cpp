@@ -83,6 +83,31 @@ TEST(HardcasesHazards, DeclaredPureCallsMayMerge) {
   EXPECT_TRUE(r == 2 || r == 3) << r;  // 1 + 1 merged, or 1 + 2
 }
 
+// ---- the default policy ------------------------------------------------------
+// The plain shapes above are the compiler's choice only under KEEP_INLINING.
+// The same code built with mockitnow_instrument's default policy
+// (hz_policy.cpp, no attribute anywhere) keeps every same-file call, so the
+// mock answers each one: gcc and clang, every ABI and backend leg.
+TEST(HardcasesHazards, DefaultPolicyMocksSameFileCallers) {
+  MockItNow::Mocker mocker;
+  REGISTER(hzp::Callee).DefaultReturn(1000);
+  REGISTER(hzp::ConstRet).DefaultReturn(7);
+  RECORD {}
+  REPLAY {
+    EXPECT_EQ(hzp::Caller(2), 1001);      // not inlined
+    EXPECT_EQ(hzp::Tail(2), 1000);        // a sibling call reaches the hook too
+    EXPECT_EQ(hzp::ConstRetCaller(), 8);  // the constant 42 not folded in
+  }
+}
+TEST(HardcasesHazards, DefaultPolicyKeepsEveryCallOfAnInferredPureFunction) {
+  MockItNow::Mocker mocker;
+  int calls = 0;
+  MOCKITNOW_EXPECT_CALL(hzp::PureCallee).Invoke([&](int x) { return ++calls * 100 + x; }).AnyNumber();
+  EXPECT_EQ(hzp::PureCaller(1), 101 + 201);  // two calls, not one merged
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(hzp::PureDiscard(1), 1);  // an unused result is still a call
+  EXPECT_EQ(calls, 3);
+}
 // ---- constant returns -------------------------------------------------------
 TEST(HardcasesHazards, ConstantReturnPlainIsCompilersChoice) {
   MockItNow::Mocker mocker;

@@ -81,4 +81,20 @@ int NotInstrumentedHz(int x);
 
 }  // namespace hz
 
+// The same shapes with no attribute at all, built with mockitnow_instrument's
+// default policy (hz_policy.cpp): every call must reach the hook.
+namespace hzp {
+int Callee(int x);          // x * 3
+int Caller(int x);          // Callee(x) + 1
+int PureCallee(int x);      // x * 5
+int PureCaller(int x);      // PureCallee(x) + PureCallee(x)
+int PureDiscard(int x);     // PureCallee(x); return x
+int ConstRet();             // 42
+int ConstRetCaller();       // ConstRet() + 1
+void NothrowCallee(int* p); // ++*p
+int NothrowCaller(int x);   // { Guard g; NothrowCallee(&x); return x; }
+int Tail(int x);            // return Callee(x): a sibling call (jmp)
+extern int g_guards_destroyed;
+}  // namespace hzp
+
 #endif  // MOCKITNOW_TESTS_HARDCASES_CUT_HAZARDS_H_
