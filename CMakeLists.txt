@@ -30,7 +30,15 @@ include(MockItNowPlatform)    # sets MOCKITNOW_ABI and MOCKITNOW_PLATFORM_SOURCE
 include(MockItNowInstrument)  # mockitnow_instrument()
 include(MockItNowGoogleTest)  # mockitnow_find_gtest(), also for projects that add_subdirectory() us
 
-add_library(MockItNow STATIC MockItNow/Session.cpp ${MOCKITNOW_PLATFORM_SOURCES})
+# The library's own sources, one responsibility each (MockItNow/src).
+set(MOCKITNOW_CORE_SOURCES
+  MockItNow/src/dispatch.cpp      # the thunks' dispatcher and its thread-safe state
+  MockItNow/src/registration.cpp  # REGISTER's checks and the lookup table
+  MockItNow/src/expectations.cpp  # which expectation a call meets; every failure text
+  MockItNow/src/mocker.cpp        # the Mocker, RECORD/REPLAY, record scopes
+  MockItNow/src/names.cpp         # demangled names and printed values
+  MockItNow/src/report.cpp)       # reporters, exit status, uncaught usage errors
+add_library(MockItNow STATIC ${MOCKITNOW_CORE_SOURCES} ${MOCKITNOW_PLATFORM_SOURCES})
 add_library(MockItNow::MockItNow ALIAS MockItNow)
 target_include_directories(MockItNow PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -56,7 +64,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS MockItNow EXPORT MockItNowTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY MockItNow/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/MockItNow
-        FILES_MATCHING PATTERN "*.h")
+        FILES_MATCHING PATTERN "*.h" PATTERN "src" EXCLUDE)
 install(EXPORT MockItNowTargets NAMESPACE MockItNow::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow)
 configure_package_config_file(cmake/MockItNowConfig.cmake.in

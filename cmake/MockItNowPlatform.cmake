@@ -3,6 +3,7 @@
 include_guard(GLOBAL)
 
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86|x86)$")
+  set(MOCKITNOW_CPU_FAMILY x86)
   if(CMAKE_SIZEOF_VOID_P EQUAL 8)
     set(MOCKITNOW_ABI x86_64-sysv)
   else()
@@ -20,23 +21,13 @@ endif()
 set(MOCKITNOW_BACKEND "fentry" CACHE STRING
     "How code under test calls MockItNow: fentry or instrument-functions")
 set_property(CACHE MOCKITNOW_BACKEND PROPERTY STRINGS fentry instrument-functions)
-set(_mockitnow_platform ${CMAKE_CURRENT_LIST_DIR}/../platform)
-if(MOCKITNOW_BACKEND STREQUAL "fentry")
-  set(MOCKITNOW_PLATFORM_SOURCES
-    ${_mockitnow_platform}/x86/decode-x86.cpp
-    ${_mockitnow_platform}/x86/patch-x86.cpp
-    ${_mockitnow_platform}/${MOCKITNOW_ABI}/fentry-${MOCKITNOW_ABI}.S
-    ${_mockitnow_platform}/${MOCKITNOW_ABI}/platform-${MOCKITNOW_ABI}.cpp)
-elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
-  # Self-contained: no thunk, so no vector-width selection (platform-<abi>.cpp).
-  set(MOCKITNOW_PLATFORM_SOURCES
-    ${_mockitnow_platform}/x86/cyg-x86.cpp
-    ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-${MOCKITNOW_ABI}.S
-    ${_mockitnow_platform}/${MOCKITNOW_ABI}/cyg-dwarf-${MOCKITNOW_ABI}.cpp)
-else()
+if(NOT MOCKITNOW_BACKEND MATCHES "^(fentry|instrument-functions)$")
   message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND must be fentry or "
                       "instrument-functions, not '${MOCKITNOW_BACKEND}'")
 endif()
+set(_mockitnow_platform ${CMAKE_CURRENT_LIST_DIR}/../platform)
+# The CPU family's own list: which of its files, per backend and ABI.
+include(${_mockitnow_platform}/${MOCKITNOW_CPU_FAMILY}/sources.cmake)
 # Symbols and compiler clones, per object format (ELF on every port so far).
 list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/symbols-elf.cpp)
 

@@ -1,4 +1,5 @@
 // Misuse gets a clear error, never a crash or a silently wrong mock.
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
@@ -301,6 +302,21 @@ TEST(Misuse, SameCodeRegisteredWithAnotherSignature) {
   std::string msg = UsageMessage([&] { mocker.Register(wrong, "TwiceAsLong"); });
   EXPECT_TRUE(Contains(msg, "names the same code as Basics::Twice(int)")) << msg;
   EXPECT_TRUE(Contains(msg, "with a different signature")) << msg;
+}
+
+// A pointer that is not code (a bad cast, a data object's address, a
+// small integer) is refused before a byte of it is read: never a crash.
+int g_not_a_function = 7;
+TEST(Misuse, AddressThatIsNotCodeIsRefused) {
+  MockItNow::Mocker mocker;
+  auto data = reinterpret_cast<int (*)(int)>(reinterpret_cast<std::uintptr_t>(&g_not_a_function));
+  std::string msg = UsageMessage([&] { mocker.Register(data, "data"); });
+  EXPECT_TRUE(Contains(msg, "cannot mock data")) << msg;
+  EXPECT_TRUE(Contains(msg, "is not code: it lies in no executable segment")) << msg;
+  auto small = reinterpret_cast<int (*)(int)>(std::uintptr_t{0x10});
+  msg = UsageMessage([&] { mocker.Register(small, "small"); });
+  EXPECT_TRUE(Contains(msg, "cannot mock small")) << msg;
+  EXPECT_TRUE(Contains(msg, "0x10 is not code")) << msg;
 }
 
 TEST(Misuse, NullFunctionPointer) {

@@ -125,11 +125,13 @@ struct InlinedCopies {
 // information (each module is read once per process).
 void FindInlinedCopies(const void* entry, InlinedCopies* out);
 
+// Implemented by platform/<object format>: true if `p` lies in an
+// executable segment of a loaded module. Registration checks it before it
+// reads a byte there: a data address or a bad cast is refused, not decoded.
+bool IsExecutableCode(const void* p);
+
 // Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
 void PlatformInit();
-
-// Human-readable name of the ABI this binary was built for ("x86_64-sysv").
-const char* PlatformName();
 
 }  // namespace internal
 }  // namespace MockItNow

@@ -6,7 +6,7 @@
 // body after partial inlining), `F.isra.N` (scalar replacement of aggregate
 // parameters). Callers in F's translation unit may call a clone directly, so
 // a mock of F is bypassed. Registration asks here for F's clones so that the
-// dispatcher can report a clone that runs (Session.cpp). Only `.symtab` has
+// dispatcher can report a clone that runs (MockItNow/src/registration.cpp). Only `.symtab` has
 // local symbols (`.dynsym` does not), so the file itself is read, once per
 // loaded object; a stripped binary simply has no clones to report.
 #include <dlfcn.h>
@@ -162,6 +162,24 @@ bool LookupCodeSymbol(const void* fn, CodeSymbol* out) {
       if (s->address != at) out->clones.push_back({reinterpret_cast<const void*>(s->address), s->name});
   }
   return true;
+}
+
+namespace {
+int InExecutableSegment(struct dl_phdr_info* info, std::size_t, void* arg) {
+  const auto p = *static_cast<std::uintptr_t*>(arg);
+  for (int i = 0; i < info->dlpi_phnum; ++i) {
+    const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+    const std::uintptr_t start = info->dlpi_addr + ph.p_vaddr;
+    if (ph.p_type == PT_LOAD && (ph.p_flags & PF_X) && p >= start && p < start + ph.p_memsz)
+      return 1;
+  }
+  return 0;
+}
+}  // namespace
+
+bool IsExecutableCode(const void* p) {
+  auto address = reinterpret_cast<std::uintptr_t>(p);
+  return dl_iterate_phdr(&InExecutableSegment, &address) != 0;
 }
 
 }  // namespace internal

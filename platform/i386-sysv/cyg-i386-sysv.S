@@ -42,9 +42,5 @@ mockitnow_cyg_nregs:
         .hidden mockitnow_cyg_stack_args
 mockitnow_cyg_stack_args:                    /* cdecl: every argument is on   */
         .byte   1                            /* the caller's stack            */
-        .globl  mockitnow_cyg_abi_name
-        .hidden mockitnow_cyg_abi_name
-mockitnow_cyg_abi_name:
-        .asciz  "i386-sysv"
 
         .section .note.GNU-stack,"",@progbits

@@ -37,7 +37,5 @@ std::string RefuseSignature(const SignatureInfo& sig) {
   return {};
 }
 
-const char* PlatformName() { return "i386-sysv"; }
-
 }  // namespace internal
 }  // namespace MockItNow

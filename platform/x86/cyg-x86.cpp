@@ -44,6 +44,7 @@
 
 #include "MockItNow/MockItNow.h"
 #include "MockItNow/internal/platform.h"
+#include "platform/x86/code-x86.h"
 #include "platform/x86/cyg-dwarf.h"
 
 extern "C" {
@@ -55,7 +56,6 @@ extern "C" {
 extern const unsigned char mockitnow_cyg_dwarf_regs[];
 extern const unsigned char mockitnow_cyg_nregs;
 extern const unsigned char mockitnow_cyg_stack_args;  // 1: args at the CFA
-extern const char mockitnow_cyg_abi_name[];            // "x86_64-sysv"
 
 void* _Unwind_FindEnclosingFunction(void* pc);
 void __cyg_profile_func_enter(void* this_fn, void* call_site);
@@ -66,106 +66,11 @@ namespace MockItNow {
 namespace internal {
 namespace {
 
-using Byte = unsigned char;
-constexpr bool k64 = sizeof(void*) == 8;
+using x86::Byte;
+using x86::FollowPlt;
+using x86::Hex;
+using x86::SafeReader;
 constexpr int kScanBytes = 256;  // how far after the entry the hook call may be
-
-std::string Hex(const void* p) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%p", p);
-  return buf;
-}
-
-// Reads memory that may be unmapped without faulting (write(2) to a pipe
-// reports EFAULT instead).
-class SafeReader {
- public:
-  SafeReader() {
-    if (pipe(fds_) != 0) fds_[0] = fds_[1] = -1;
-  }
-  ~SafeReader() {
-    if (fds_[0] >= 0) close(fds_[0]);
-    if (fds_[1] >= 0) close(fds_[1]);
-  }
-  bool Read(const void* from, void* to, std::size_t n) {
-    if (fds_[0] < 0) return false;
-    if (write(fds_[1], from, n) != static_cast<ssize_t>(n)) return false;
-    return read(fds_[0], to, n) == static_cast<ssize_t>(n);
-  }
-
- private:
-  int fds_[2];
-};
-
-std::int32_t Rel32(const Byte* p) {
-  std::int32_t v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
-
-const Byte* Absolute32(std::int32_t v) {
-  return reinterpret_cast<const Byte*>(
-      static_cast<std::uintptr_t>(static_cast<std::uint32_t>(v)));
-}
-
-// A PLT stub (ff 25 / bnd ff 25, optionally after endbr) jumps through a GOT
-// slot: return what the slot holds, or `p` itself.
-// i386 PIC PLT stubs jump through %ebx, which holds the module's
-// _GLOBAL_OFFSET_TABLE_ (DT_PLTGOT). Found from the module's PT_DYNAMIC; ld.so
-// may or may not have relocated d_ptr in place, so a value outside the
-// module's mapping gets the load bias added.
-struct PltGotQuery {
-  std::uintptr_t address;
-  std::uintptr_t got = 0;
-};
-int FindPltGot(struct dl_phdr_info* info, std::size_t, void* arg) {
-  auto* q = static_cast<PltGotQuery*>(arg);
-  std::uintptr_t lo = ~std::uintptr_t{0}, hi = 0;
-  const ElfW(Dyn)* dyn = nullptr;
-  for (int i = 0; i < info->dlpi_phnum; ++i) {
-    const ElfW(Phdr)& ph = info->dlpi_phdr[i];
-    if (ph.p_type == PT_LOAD) {
-      lo = std::min<std::uintptr_t>(lo, info->dlpi_addr + ph.p_vaddr);
-      hi = std::max<std::uintptr_t>(hi, info->dlpi_addr + ph.p_vaddr + ph.p_memsz);
-    } else if (ph.p_type == PT_DYNAMIC) {
-      dyn = reinterpret_cast<const ElfW(Dyn)*>(info->dlpi_addr + ph.p_vaddr);
-    }
-  }
-  if (q->address < lo || q->address >= hi) return 0;  // another module
-  for (; dyn && dyn->d_tag != DT_NULL; ++dyn) {
-    if (dyn->d_tag != DT_PLTGOT) continue;
-    std::uintptr_t v = dyn->d_un.d_ptr;
-    if (v < lo || v >= hi) v += info->dlpi_addr;
-    q->got = v;
-  }
-  return 1;
-}
-
-const Byte* FollowPlt(const Byte* p, SafeReader& mem) {
-  for (int hop = 0; hop < 4; ++hop) {
-    Byte b[12];
-    if (!mem.Read(p, b, sizeof b)) return p;
-    int i = 0;
-    if (b[0] == 0xf3 && b[1] == 0x0f && b[2] == 0x1e && (b[3] == 0xfa || b[3] == 0xfb))
-      i = 4;
-    if (b[i] == 0xf2) ++i;  // bnd
-    const Byte* slot = nullptr;
-    if (b[i] == 0xff && b[i + 1] == 0x25) {  // jmp *slot (rip-relative / absolute)
-      slot = k64 ? p + i + 6 + Rel32(b + i + 2) : Absolute32(Rel32(b + i + 2));
-    } else if (!k64 && b[i] == 0xff && b[i + 1] == 0xa3) {  // jmp *disp32(%ebx)
-      PltGotQuery q{reinterpret_cast<std::uintptr_t>(p)};
-      dl_iterate_phdr(&FindPltGot, &q);
-      if (!q.got) return p;
-      slot = reinterpret_cast<const Byte*>(q.got + static_cast<std::uintptr_t>(Rel32(b + i + 2)));
-    } else {
-      return p;
-    }
-    const Byte* next;
-    if (!mem.Read(slot, &next, sizeof next)) return p;
-    p = next;
-  }
-  return p;
-}
 
 bool IsHook(const Byte* target, const Byte* hook, SafeReader& mem) {
   return target == hook || FollowPlt(target, mem) == hook;
@@ -290,19 +195,8 @@ const Byte* FindHookCall(const Byte* entry, SafeReader& mem) {
     const Byte* q = code + i;
     const Byte* site = nullptr;
     const Byte* target = nullptr;
-    if (q[0] == 0xe8) {
-      site = entry + i + 5;
-      target = site + Rel32(q + 1);
-    } else if (q[0] == 0x67 && q[1] == 0xe8 && i + 7 <= have) {
-      site = entry + i + 6;
-      target = site + Rel32(q + 2);
-    } else if (q[0] == 0xff && q[1] == 0x15) {
-      site = entry + i + 6;
-      const Byte* slot = k64 ? site + Rel32(q + 2) : Absolute32(Rel32(q + 2));
-      if (!mem.Read(slot, &target, sizeof target)) continue;
-    } else {
-      continue;
-    }
+    if (i + 7 > have && q[0] != 0xe8) continue;  // too few bytes left to decode
+    if (!x86::DecodeCall(q, entry + i, mem, &site, &target)) continue;
     if (!IsHook(target, hook, mem)) continue;
     // A real call instruction of this very function, not bytes of another.
     if (_Unwind_FindEnclosingFunction(const_cast<Byte*>(site)) != entry) break;
@@ -321,6 +215,10 @@ EntryInfo DecodeEntry(const void* fn) {
   }
   SafeReader mem;
   const Byte* entry = FollowPlt(static_cast<const Byte*>(fn), mem);
+  if (!IsExecutableCode(entry)) {
+    info.error = x86::NotCode(entry);
+    return info;
+  }
   info.entry = entry;
   const Byte* start =
       static_cast<const Byte*>(_Unwind_FindEnclosingFunction(const_cast<Byte*>(entry) + 1));
@@ -368,8 +266,6 @@ bool ArmPad(const EntryInfo&, std::string* error) {
 }
 void DisarmPad(const unsigned char*) {}
 bool IsArmedPad(const unsigned char*) { return false; }
-
-const char* PlatformName() { return mockitnow_cyg_abi_name; }
 
 std::string RefuseSignature(const SignatureInfo& sig) {
   if (mockitnow_cyg_stack_args) {  // i386: the hidden pointer is on the stack

@@ -24,19 +24,17 @@
 #include <string>
 
 #include "MockItNow/internal/platform.h"
+#include "platform/x86/code-x86.h"
 
 namespace MockItNow {
 namespace internal {
 namespace {
 
-using Byte = unsigned char;
-constexpr bool k64 = sizeof(void*) == 8;
-
-std::int32_t Rel32(const Byte* p) {
-  std::int32_t v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
+using x86::Byte;
+using x86::Hex;
+using x86::NotCode;
+using x86::k64;
+using x86::Rel32;
 
 const Byte* LoadPointer(const Byte* slot) {
   const Byte* v;
@@ -51,29 +49,6 @@ const Byte* SkipEndbr(const Byte* p) {
   return p;
 }
 
-// If `p` is a PLT stub with a resolvable slot, return what it jumps to.
-const Byte* FollowPlt(const Byte* p) {
-  for (int hop = 0; hop < 4; ++hop) {
-    const Byte* q = SkipEndbr(p);
-    int len = 0;
-    if (q[0] == 0xf2 && q[1] == 0xff && q[2] == 0x25) {
-      q += 1;  // bnd prefix
-      len = 7;
-    } else if (q[0] == 0xff && q[1] == 0x25) {
-      len = 6;
-    } else {
-      return p;
-    }
-    const Byte* slot = k64 ? q + 6 + Rel32(q + 2)
-                           : reinterpret_cast<const Byte*>(
-                                 static_cast<std::uintptr_t>(
-                                     static_cast<std::uint32_t>(Rel32(q + 2))));
-    (void)len;
-    p = LoadPointer(slot);
-  }
-  return p;
-}
-
 // A lazily bound PLT entry (no -z now) whose GOT slot still points back into
 // the stub, at its "push; jmp resolver" tail: its destination is not known yet.
 bool IsUnboundPlt(const Byte* p) {
@@ -85,12 +60,6 @@ bool IsUnboundPlt(const Byte* p) {
                                static_cast<std::uint32_t>(Rel32(q + 2))));
   const Byte* v = LoadPointer(slot);
   return v > q && v <= q + 16;
-}
-
-std::string Hex(const void* p) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%p", p);
-  return buf;
 }
 
 std::string FirstBytes(const Byte* p) {
@@ -140,7 +109,12 @@ EntryInfo DecodeEntry(const void* fn) {
     info.error = "the function address is null";
     return info;
   }
-  const Byte* entry = FollowPlt(static_cast<const Byte*>(fn));
+  x86::SafeReader mem;
+  const Byte* entry = x86::FollowPlt(static_cast<const Byte*>(fn), mem);
+  if (!IsExecutableCode(entry)) {
+    info.error = NotCode(entry);
+    return info;
+  }
   const Byte* q = SkipEndbr(SkipUbsanSignature(SkipEndbr(entry)));
   const Byte* target = nullptr;
   const Byte* site = nullptr;
@@ -155,20 +129,7 @@ EntryInfo DecodeEntry(const void* fn) {
     info.site = q + 5;
     info.pad = q;
     return info;
-  } else if (q[0] == 0xe8) {
-    site = q + 5;
-    target = site + Rel32(q + 1);
-  } else if (q[0] == 0x67 && q[1] == 0xe8) {
-    site = q + 6;
-    target = site + Rel32(q + 2);
-  } else if (q[0] == 0xff && q[1] == 0x15) {
-    site = q + 6;
-    const Byte* slot =
-        k64 ? site + Rel32(q + 2)
-            : reinterpret_cast<const Byte*>(static_cast<std::uintptr_t>(
-                  static_cast<std::uint32_t>(Rel32(q + 2))));
-    target = LoadPointer(slot);
-  } else {
+  } else if (!x86::DecodeCall(q, q, mem, &site, &target)) {
     info.entry = entry;
     info.error = "its entry at " + Hex(entry) + " has no hook call (first bytes: " +
                  FirstBytes(entry) +
@@ -179,8 +140,8 @@ EntryInfo DecodeEntry(const void* fn) {
     return info;
   }
   const bool unbound = IsUnboundPlt(target);
-  target = FollowPlt(target);
-  const Byte* hook = FollowPlt(reinterpret_cast<const Byte*>(&__fentry__));
+  target = x86::FollowPlt(target, mem);
+  const Byte* hook = x86::FollowPlt(reinterpret_cast<const Byte*>(&__fentry__), mem);
   if (target != hook && unbound) {
     info.entry = entry;
     info.error = "its hook call goes through a PLT entry that is not bound yet "

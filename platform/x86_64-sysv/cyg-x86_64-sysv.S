@@ -42,9 +42,5 @@ mockitnow_cyg_nregs:
         .hidden mockitnow_cyg_stack_args
 mockitnow_cyg_stack_args:                    /* arguments are in registers,   */
         .byte   0                            /* already reused by the prologue*/
-        .globl  mockitnow_cyg_abi_name
-        .hidden mockitnow_cyg_abi_name
-mockitnow_cyg_abi_name:
-        .asciz  "x86_64-sysv"
 
         .section .note.GNU-stack,"",@progbits

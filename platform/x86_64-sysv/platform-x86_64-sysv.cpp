@@ -27,7 +27,5 @@ void PlatformInit() {
 // and the hidden result pointer: any signature FnTraits accepts can be mocked.
 std::string RefuseSignature(const SignatureInfo&) { return {}; }
 
-const char* PlatformName() { return "x86_64-sysv"; }
-
 }  // namespace internal
 }  // namespace MockItNow

@@ -1,0 +1,157 @@
+// The dispatcher the thunks call on their slow path, the state it reads
+// (the active byte, the site filter, the session of another thread that
+// InterceptAllThreads publishes) and what keeps that state safe while other
+// threads are inside a mock: pins, in_flight counts, kept sessions.
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "MockItNow/MockItNow.h"
+#include "MockItNow/src/session_internal.h"
+
+extern "C" {
+__attribute__((visibility("hidden"))) unsigned char mockitnow_active = 0;
+__attribute__((visibility("hidden"))) unsigned char mockitnow_site_filter[1 << 16] = {};
+}
+
+namespace MockItNow {
+namespace internal {
+
+namespace {
+std::atomic<Session*> g_all_threads_session{nullptr};
+std::mutex g_active_mutex;
+int g_active_sessions = 0;
+std::mutex g_grace_mutex;
+std::mutex g_kept_mutex;
+std::vector<Session*>* g_kept = new std::vector<Session*>;
+std::mutex g_filter_mutex;
+}  // namespace
+
+// mockitnow_active is 1 while any session has a registration. Sessions on
+// several threads come and go at once: the count and the byte change
+// together under one lock, so the byte is never left 0 while a session
+// still counts (the thunk reads it with a plain load; on x86 an ordered
+// store is all it needs). Only these transitions take the lock.
+void ActiveAdd(int delta) {
+  std::lock_guard<std::mutex> lock(g_active_mutex);
+  g_active_sessions += delta;
+  __atomic_store_n(&mockitnow_active, g_active_sessions > 0 ? 1 : 0, __ATOMIC_RELEASE);
+}
+
+// Calls from other threads reach a session through g_all_threads_session.
+// Between loading that pointer and taking the registration's in_flight
+// count, such a call holds a pin: g_pins[slot], slot = g_pin_epoch & 1 when
+// it started. A Mocker's end unpublishes its session, then waits for every
+// pin taken before (WaitForPins): after that, each call that found the
+// session holds an in_flight count, and later calls cannot find it. The two
+// counters with the epoch flipped in between keep new pins from starving
+// the wait (every wait is for pins taken before a flip).
+namespace {
+std::atomic<unsigned> g_pin_epoch{0};
+std::atomic<long> g_pins[2];
+}  // namespace
+
+bool WaitForPins(std::chrono::steady_clock::time_point until) {
+  std::lock_guard<std::mutex> lock(g_grace_mutex);
+  for (int flip = 0; flip < 2; ++flip) {
+    const unsigned old = g_pin_epoch.fetch_add(1) & 1;
+    if (!WaitUntil([old] { return g_pins[old].load() == 0; }, until)) return false;
+  }
+  return true;
+}
+
+std::chrono::milliseconds EndTimeout() {
+  const char* env = std::getenv("MOCKITNOW_END_TIMEOUT_MS");
+  long ms = env ? std::strtol(env, nullptr, 10) : 0;
+  return std::chrono::milliseconds(ms > 0 ? ms : 10000);
+}
+
+// Sessions that cannot be freed (a call on another thread did not leave
+// them in time, or the Mocker ended on another thread): kept for the rest
+// of the process, reachable (they are no leak), never touched again.
+void Keep(Session* s) {
+  std::lock_guard<std::mutex> lock(g_kept_mutex);
+  g_kept->push_back(s);
+}
+
+// This thread's session, if it has a live one: a session whose Mocker was
+// destroyed on another thread is kept (never freed) and marked ended, and
+// this thread forgets it here.
+Session* LiveSession(ThreadState& ts) {
+  Session* s = ts.session;
+  if (s && s->ended.load(std::memory_order_acquire)) {
+    ts.session = nullptr;
+    ts.mocker = nullptr;
+    s = nullptr;
+  }
+  return s;
+}
+
+// The thunk's pre-dispatch filter (platform.h): counts per low 16 bits of a
+// registered site; 255 is sticky so a saturated slot never reads zero early.
+void FilterAdd(const void* site) {
+  std::lock_guard<std::mutex> lock(g_filter_mutex);
+  unsigned char& slot = mockitnow_site_filter[reinterpret_cast<std::uintptr_t>(site) & 0xffff];
+  if (slot < 255) ++slot;
+}
+void FilterRemove(const void* site) {
+  std::lock_guard<std::mutex> lock(g_filter_mutex);
+  unsigned char& slot = mockitnow_site_filter[reinterpret_cast<std::uintptr_t>(site) & 0xffff];
+  if (slot > 0 && slot < 255) --slot;
+}
+
+void SetAllThreadsSession(Session* s, bool on) {
+  if (on) {
+    s->shared = true;
+    g_all_threads_session.store(s);
+  } else {
+    g_all_threads_session.compare_exchange_strong(s, nullptr);
+  }
+}
+
+}  // namespace internal
+}  // namespace MockItNow
+
+// The thunk's slow path lands here: decide in a few loads whether this call
+// is redirected, and to which typed trampoline.
+extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site,
+                                                                          void*) {
+  using namespace MockItNow::internal;
+  ThreadState& ts = TS();
+  if (ts.guard) return nullptr;
+  if (Session* s = ts.session) {
+    if (s->ended.load(std::memory_order_relaxed)) {
+      LiveSession(ts);  // ended on another thread: forget it
+      return nullptr;
+    }
+    Registration* r = s->Lookup(site);
+    if (!r) {
+      s->CloneEntered(site);
+      return nullptr;
+    }
+    ts.current = r;
+    return r->target;
+  }
+  // Another thread's session (InterceptAllThreads): pinned (see g_pins)
+  // until the registration's in_flight count is taken.
+  if (!g_all_threads_session.load(std::memory_order_relaxed)) return nullptr;
+  const unsigned slot = g_pin_epoch.load() & 1;
+  g_pins[slot].fetch_add(1);
+  Registration* r = nullptr;
+  if (Session* s = g_all_threads_session.load()) {
+    r = s->Lookup(site);
+    if (r)
+      r->in_flight.fetch_add(1, std::memory_order_relaxed);
+    else
+      s->CloneEntered(site);
+  }
+  g_pins[slot].fetch_sub(1, std::memory_order_release);
+  if (!r) return nullptr;
+  ts.pin = r;  // released by the trampoline when the mock has finished
+  ts.current = r;
+  return r->target;
+}
+

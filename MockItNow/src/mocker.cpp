@@ -1,0 +1,223 @@
+// The Mocker and its phases: RECORD and REPLAY blocks, the record scopes of
+// EXPECT_RETURN / EXPECT_THROW, Out() slots, LAST_CALL(), and the Mocker's
+// end (verifying, unpublishing, and keeping a session other threads may
+// still be in).
+#include <exception>
+
+#include "MockItNow/MockItNow.h"
+#include "MockItNow/src/session_internal.h"
+
+namespace MockItNow {
+namespace internal {
+
+void Session::EnterPhase(Phase p, const char* file, int line) {
+  if (p == Phase::kRecord) {
+    if (phase == Phase::kReplay || phase == Phase::kDone) {
+      ReportUsage("MockItNow: RECORD after REPLAY; record every call before the "
+                  "REPLAY block (one Mocker per record/replay cycle)",
+                  file, line);
+    }
+    record_seen = true;
+    record_counter = 0;
+  } else if (p == Phase::kReplay) {
+    if (!record_seen) {
+      ReportUsage("MockItNow: REPLAY without a RECORD block before it; record the "
+                  "expected calls first (an empty RECORD {} expects none)",
+                  file, line);
+    }
+    if (phase == Phase::kDone || replay_seen) {
+      ReportUsage("MockItNow: a second REPLAY block; each Mocker replays once", file,
+                  line);
+    }
+    replay_seen = true;
+    cursor_ = 0;
+  }
+  phase = p;
+  phase_loc = {file, line};
+}
+
+void Session::LeavePhase(Phase p, bool unwinding) {
+  if (p == Phase::kRecord) {
+    if (!unwinding && DropUntakenOutSlots()) {
+      ReportUsage("MockItNow: MockItNow::Out() was given to a call that recorded no "
+                  "out-parameter from it (a function that is not registered, or a "
+                  "parameter taken by value); Out() stands for a pointer or non-const "
+                  "reference that the call writes through",
+                  phase_loc.file.c_str(), phase_loc.line);
+    }
+    phase = Phase::kSetup;
+  } else if (p == Phase::kReplay) {
+    phase = Phase::kDone;
+    if (!unwinding) Verify();
+  }
+}
+
+const OutSlotBase* Session::FindOutSlot(const void* address) const {
+  for (auto& s : out_slots_)
+    if (s->address() == address) {
+      s->taken = true;
+      return s.get();
+    }
+  return nullptr;
+}
+
+std::size_t Session::DropUntakenOutSlots() {
+  std::size_t n = 0;
+  for (auto& s : out_slots_)
+    if (!s->taken) {
+      s->taken = true;
+      ++n;
+    }
+  return n;
+}
+
+OutSlotBase* Session::AddOutSlot(std::unique_ptr<OutSlotBase> slot) {
+  out_slots_.push_back(std::move(slot));
+  return out_slots_.back().get();
+}
+
+Session& RequireSession(const char* what, const char* file, int line) {
+  Session* s = LiveSession(TS());
+  if (!s) {
+    throw UsageError(std::string("MockItNow: ") + what + " at " + file + ":" +
+                     std::to_string(line) +
+                     " needs a MockItNow::Mocker alive on this thread; declare "
+                     "`MockItNow::Mocker mocker;` at the start of the test");
+  }
+  return *s;
+}
+
+Mocker& CurrentMocker(const char* what, const char* file, int line) {
+  RequireSession(what, file, line);
+  return *static_cast<Mocker*>(TS().mocker);
+}
+
+CallHandle LastCall(const char* file, int line) {
+  Session& s = RequireSession("LAST_CALL()", file, line);
+  (void)s;
+  ExpectationBase* last = s.LastRecorded();
+  if (!last) {
+    s.ReportUsage("MockItNow: LAST_CALL() but no call has been recorded yet", file, line);
+  }
+  return CallHandle(last);
+}
+
+RecordScopeState* BeginRecordScope(const char* macro, const char* file, int line,
+                                   const char* text) {
+  Session& s = RequireSession(macro, file, line);
+  if (s.phase != Phase::kRecord) {
+    s.ReportUsage(std::string("MockItNow: ") + macro + "(" + text +
+                      ") outside a RECORD block: it records an expected call, so "
+                      "put it inside RECORD { ... }",
+                  file, line);
+    return nullptr;
+  }
+  auto* st = new RecordScopeState;
+  st->loc = {file, line};
+  st->text = text;
+  st->abort_allowed = true;
+  st->previous = TS().record_scope;
+  TS().record_scope = st;
+  return st;
+}
+
+void EndRecordScope(RecordScopeState* st) {
+  TS().record_scope = st->previous;
+  delete st;
+}
+
+ExpectationBase* FinishRecordScope(RecordScopeState* st, const char* macro) {
+  if (st->last) return st->last;
+  Session& s = *TS().session;
+  s.ReportUsage(std::string("MockItNow: ") + macro + "(" + st->text +
+                    "): the call did not reach a registered function; REGISTER it, "
+                    "build its translation unit with mockitnow_instrument(), and keep "
+                    "it out of line (see MOCKITNOW_MOCKABLE)",
+                st->loc.file.c_str(), st->loc.line);
+  return nullptr;
+}
+
+PhaseScope::PhaseScope(Phase phase, const char* file, int line)
+    : session_(&RequireSession(phase == Phase::kRecord ? "RECORD" : "REPLAY", file, line)),
+      phase_(phase),
+      uncaught_(std::uncaught_exceptions()) {
+  GuardScope guard;
+  session_->EnterPhase(phase, file, line);
+}
+
+PhaseScope::~PhaseScope() {
+  GuardScope guard;
+  session_->LeavePhase(phase_, std::uncaught_exceptions() > uncaught_);
+}
+
+}  // namespace internal
+
+Mocker::Mocker(const char* file, int line) {
+  internal::GuardScope guard;
+  internal::ThreadState& ts = internal::TS();
+  if (internal::LiveSession(ts)) {
+    throw UsageError(std::string("MockItNow: a Mocker is created at ") + file + ":" +
+                     std::to_string(line) + " while the one created at " +
+                     ts.session->loc.file + ":" + std::to_string(ts.session->loc.line) +
+                     " is still alive on this thread; one Mocker per test, destroyed "
+                     "at the end of its scope");
+  }
+  s_ = std::make_unique<internal::Session>(file, line);
+  ts.session = s_.get();
+  ts.mocker = this;
+}
+
+Mocker::~Mocker() {
+  internal::GuardScope guard;
+  internal::ThreadState& ts = internal::TS();
+  internal::Session& s = *s_;
+  const bool unwinding = std::uncaught_exceptions() > 0;
+  // Destroyed on another thread than its own: that thread may still hold
+  // the session (TS().session) and must not find freed memory. It is marked
+  // ended (that thread forgets it at its next use) and kept.
+  const bool foreign = s.owner != &ts;
+  if (foreign) {
+    s.ended.store(true, std::memory_order_release);
+    s.ReportUsage("MockItNow: the Mocker created at " + s.loc.file + ":" +
+                      std::to_string(s.loc.line) +
+                      " is destroyed on another thread than the one that created it; a "
+                      "Mocker must end on its own thread (at the end of its scope there). "
+                      "Its mocks are removed and its memory is kept, not freed; calls on "
+                      "the creating thread run the real functions from now on",
+                  s.loc.file.c_str(), s.loc.line);
+  }
+  // No thread enters the session from here on; calls from other threads
+  // inside its mocks finish first (or, if they do not in time, it is kept).
+  const bool drained = s.Unpublish();
+  if (!unwinding) {
+    if (s.record_seen && !s.replay_seen) {
+      s.ReportUsage("MockItNow: a RECORD block without a REPLAY block; the recorded "
+                    "calls were never checked",
+                    s.loc.file.c_str(), s.loc.line);
+    }
+    s.Verify();
+  }
+  if (ts.session == &s) {
+    ts.session = nullptr;
+    ts.mocker = nullptr;
+  }
+  if (foreign || !drained) {
+    s.Shutdown();  // the real functions run again
+    s.ended.store(true, std::memory_order_release);
+    internal::Keep(s_.release());
+    return;
+  }
+  s_.reset();
+}
+
+void Mocker::InterceptAllThreads(bool all) {
+  s_->intercept_all_threads = all;
+  internal::SetAllThreadsSession(s_.get(), all);
+}
+
+Mocker* Mocker::Current() {
+  internal::LiveSession(internal::TS());
+  return static_cast<Mocker*>(internal::TS().mocker);
+}
+
+}  // namespace MockItNow

@@ -1,0 +1,380 @@
+// A session's registrations: checking what REGISTER was given (hook,
+// signature, folded or cloned code, inlined copies), the lookup table the
+// dispatcher reads, arming and disarming patchable pads, virtual members.
+#include <dlfcn.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+
+#include "MockItNow/MockItNow.h"
+#include "MockItNow/src/session_internal.h"
+#include "MockItNow/internal/platform.h"
+
+namespace MockItNow {
+namespace internal {
+
+namespace {
+
+std::once_flag g_platform_once;
+
+std::size_t Hash(const void* p, std::size_t mask) {
+  auto v = reinterpret_cast<std::uintptr_t>(p);
+  v ^= v >> 17;
+  v *= static_cast<std::uintptr_t>(0x9E3779B97F4A7C15ull);
+  return (v >> 7) & mask;
+}
+
+// Where a function without a hook lives, when that is another module than
+// the one MockItNow is linked into: getenv is in libc.so.6, which is no code
+// under test, and "compile it with -pg -mfentry" is then the wrong advice.
+// Empty when the function is in this module (the usual advice fits).
+// Appended to the "no hook call" reason, which stays first: a pure virtual's
+// slot, say, leads to __cxa_pure_virtual in libstdc++, and that reason is
+// still the right one there.
+std::string ForeignModuleHint(const void* code) {
+  Dl_info self{}, where{};
+  if (!code || !dladdr(reinterpret_cast<const void*>(&KindName), &self) ||
+      !dladdr(code, &where) || !where.dli_fname || where.dli_fbase == self.dli_fbase) {
+    return "";
+  }
+  std::string path = where.dli_fname;
+  std::string base = path.substr(path.find_last_of('/') + 1);
+  static const char* const kSystem[] = {"libc.so", "libm.so", "libstdc++.so", "libgcc_s.so",
+                                        "libpthread.so", "libdl.so", "librt.so", "ld-linux"};
+  bool system = false;
+  for (const char* prefix : kSystem) system = system || base.rfind(prefix, 0) == 0;
+  if (system) {
+    return "; it is defined in " + base + " (" + path +
+           "), a system library, which is not code under test and has no hook: mock the "
+           "function of your own code that calls it instead";
+  }
+  return "; it is defined in " + base + " (" + path +
+         "), another module, which was not built with the hook: build that library "
+         "with mockitnow_instrument(), or, if it is not your code under test, mock the "
+         "function of your own code that calls it instead";
+}
+
+// "hz::IcfA" and "&IcfA" name the same function as far as we can tell from
+// the text; "hz::IcfA" and "hz::IcfB" do not.
+std::string UnqualifiedName(const std::string& text) {
+  std::string t;
+  for (char c : text)
+    if (c != ' ' && c != '&' && c != '(' && c != ')') t += c;
+  const std::size_t colon = t.rfind("::");
+  return colon == std::string::npos ? t : t.substr(colon + 2);
+}
+
+}  // namespace
+
+Session::Session(const char* file, int line) : owner(&TS()) {
+  std::call_once(g_platform_once, [] { PlatformInit(); });
+  loc = {file ? file : "", line};
+  tables_.push_back(std::make_unique<Table>(64));
+  table_.store(tables_.back().get(), std::memory_order_release);
+}
+
+Session::~Session() {
+  SetAllThreadsSession(this, false);
+  Shutdown();
+}
+
+bool Session::Unpublish() {
+  SetAllThreadsSession(this, false);
+  if (!shared) return true;  // no other thread ever entered it
+  const std::chrono::milliseconds timeout = EndTimeout();
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  bool drained = WaitForPins(until);
+  drained = drained && WaitUntil(
+                           [this] {
+                             for (auto& reg : regs_)
+                               if (reg->in_flight.load(std::memory_order_acquire)) return false;
+                             return true;
+                           },
+                           until);
+  if (drained) return true;
+  std::string busy;
+  for (auto& reg : regs_) {
+    if (unsigned n = reg->in_flight.load()) {
+      busy += (busy.empty() ? "" : ", ") + reg->name + " (" + std::to_string(n) + " call" +
+              (n == 1 ? "" : "s") + ")";
+    }
+  }
+  if (busy.empty()) busy = "a call that had just found this Mocker";
+  ReportUsage("MockItNow: the Mocker created at " + Loc(loc) + " ends while " + busy +
+                  " on another thread did not return within " +
+                  std::to_string(timeout.count()) +
+                  " ms (a mock that blocks?). Its memory is kept, not freed, so those "
+                  "calls finish safely; every new call runs the real function. Stop "
+                  "the threads before the Mocker ends (MOCKITNOW_END_TIMEOUT_MS sets the "
+                  "wait)",
+              loc.file.c_str(), loc.line);
+  return false;
+}
+
+void Session::Shutdown() {
+  if (shut_down_) return;
+  shut_down_ = true;
+  for (auto& reg : regs_) {
+    FilterRemove(reg->site);
+    if (reg->pad) DisarmPad(reg->pad);  // the NOPs are back
+  }
+  {
+    std::lock_guard<std::mutex> lock(clones_mutex_);
+    for (auto& c : clones_) {
+      FilterRemove(c.site);
+      if (c.pad) DisarmPad(c.pad);
+    }
+  }
+  if (!regs_.empty()) ActiveAdd(-1);
+}
+
+void Session::Insert(const void* key, Registration* reg) {
+  // Puts k -> r in the first free slot of its probe sequence; the value is
+  // stored before the key, so a reader that sees the key sees its value.
+  auto place = [](Table* t, const void* k, Registration* r) {
+    for (std::size_t i = Hash(k, t->mask);; i = (i + 1) & t->mask) {
+      if (!t->slots[i].key.load(std::memory_order_relaxed)) {
+        t->slots[i].reg.store(r, std::memory_order_relaxed);
+        t->slots[i].key.store(k, std::memory_order_release);
+        ++t->used;
+        return;
+      }
+    }
+  };
+  Table* t = table_.load(std::memory_order_relaxed);
+  if ((t->used + 1) * 2 > t->mask + 1) {
+    // Grow into a new table, published whole; readers of the old one still
+    // find every key it had, and it is freed with the session.
+    auto grown = std::make_unique<Table>((t->mask + 1) * 2);
+    for (std::size_t i = 0; i <= t->mask; ++i)
+      if (const void* k = t->slots[i].key.load(std::memory_order_relaxed))
+        place(grown.get(), k, t->slots[i].reg.load(std::memory_order_relaxed));
+    t = grown.get();
+    tables_.push_back(std::move(grown));
+    table_.store(t, std::memory_order_release);
+  }
+  place(t, key, reg);
+}
+
+Registration* Session::Lookup(const void* site) const {
+  const Table* t = table_.load(std::memory_order_acquire);
+  for (std::size_t i = Hash(site, t->mask);; i = (i + 1) & t->mask) {
+    const void* k = t->slots[i].key.load(std::memory_order_acquire);
+    if (k == site) return t->slots[i].reg.load(std::memory_order_relaxed);
+    if (!k) return nullptr;
+  }
+}
+
+void Session::CloneEntered(const void* site) {
+  if (!has_clones_.load(std::memory_order_acquire)) return;
+  std::lock_guard<std::mutex> lock(clones_mutex_);
+  for (CloneWatch& c : clones_) {
+    if (c.site != site || c.reported) continue;
+    // F's body (called through) calling its `.part` clone is F running,
+    // not a bypass.
+    if (TS().running == c.of) return;
+    GuardScope guard;
+    c.reported = true;
+    ReportUsage("MockItNow: " + c.symbol + " ran for real: gcc copied " + c.of->name +
+                    " (registered at " + Loc(c.of->loc) +
+                    ") and a caller in its translation unit called the copy, which "
+                    "bypasses the mock. Mark the function MOCKITNOW_MOCKABLE, or build "
+                    "the code under test with -fno-ipa-cp-clone -fno-partial-inlining "
+                    "(mockitnow_instrument adds both)",
+                c.of->loc.file.c_str(), c.of->loc.line);
+    return;
+  }
+}
+
+// Watches the hook sites of gcc's clones of `reg` (see CloneEntered).
+void Session::WatchClones(const Registration* reg) {
+  CodeSymbol code;
+  if (!LookupCodeSymbol(reg->entry, &code)) return;
+  for (const CodeClone& clone : code.clones) {
+    EntryInfo info = DecodeEntry(clone.entry);
+    if (!info.site) continue;  // no hook: nothing of it can be intercepted
+    std::string pad_error;
+    if (info.pad && !ArmPad(info, &pad_error)) continue;
+    std::string suffix = clone.symbol.substr(code.symbol.size());  // ".constprop.0"
+    {
+      std::lock_guard<std::mutex> lock(clones_mutex_);
+      clones_.push_back({info.site, info.pad, reg,
+                         reg->name + " [clone " + suffix + "]", false});
+    }
+    has_clones_.store(true, std::memory_order_release);
+    FilterAdd(info.site);
+  }
+}
+
+Registration* Session::Find(const void* fn) const {
+  if (!fn) return nullptr;
+  EntryInfo info = DecodeEntry(fn);
+  if (!info.site) return nullptr;
+  return Lookup(info.site);
+}
+
+Registration* Session::RegisterChecked(const void* fn, const char* text,
+                                       SignatureInfo sig, const char* file, int line,
+                                       const std::string& error, bool reuse) {
+  GuardScope guard;
+  std::string what = text ? text : "";
+  if (!fn) {
+    throw UsageError("MockItNow: cannot register " + (what.empty() ? "function" : what) +
+                     " at " + file + ":" + std::to_string(line) + ": " +
+                     (error.empty() ? "the function address is null" : error));
+  }
+  std::string name = what;
+  if (name.empty()) {
+    Dl_info dl;
+    if (dladdr(fn, &dl) && dl.dli_sname) {
+      name = Prettify(Demangle(dl.dli_sname));
+    } else {
+      name = PrintPointer(fn);
+    }
+    name += sig.pretty_params();
+  } else {
+    name += sig.pretty_params();
+  }
+  EntryInfo info = DecodeEntry(fn);
+  if (!info.site) {
+    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
+                     std::to_string(line) + "): " + info.error +
+                     ForeignModuleHint(info.entry ? info.entry : fn));
+  }
+  std::string refused = RefuseSignature(sig);
+  if (!refused.empty()) {
+    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
+                     std::to_string(line) + "): " + refused);
+  }
+  if (Registration* existing = Lookup(info.site)) {
+    if (*existing->signature != *sig.signature) {
+      throw UsageError("MockItNow: " + name + " at " + file + ":" + std::to_string(line) +
+                       " names the same code as " + existing->name +
+                       " registered at " + Loc(existing->loc) +
+                       " with a different signature (identical code folding, or a "
+                       "wrong cast?)");
+    }
+    CodeSymbol code;
+    if (!what.empty() && !existing->text.empty() &&
+        UnqualifiedName(what) != UnqualifiedName(existing->text) &&
+        LookupCodeSymbol(info.entry, &code) && !code.aliases.empty()) {
+      throw UsageError("MockItNow: " + name + " at " + file + ":" + std::to_string(line) +
+                       " is the same code as " + existing->name + " registered at " +
+                       Loc(existing->loc) +
+                       ": identical code folding (gcc -fipa-icf, or the linker's "
+                       "--icf) merged them, so one mock would answer for both. Build the "
+                       "code under test with -fno-ipa-icf (mockitnow_instrument adds it) "
+                       "and link the test without --icf");
+    }
+    if (!reuse) {
+      ReportUsage("MockItNow: " + name + " is registered twice: first at " +
+                      Loc(existing->loc) + "; the second REGISTER is ignored",
+                  file, line);
+    }
+    return existing;
+  }
+  std::string pad_error;
+  if (info.pad && !ArmPad(info, &pad_error)) {
+    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
+                     std::to_string(line) + "): its patchable entry at " +
+                     PrintPointer(info.pad) + " could not be patched: " + pad_error);
+  }
+  auto reg = std::make_unique<Registration>();
+  reg->pad = info.pad;
+  reg->fn = fn;
+  reg->entry = info.entry;
+  reg->site = info.site;
+  reg->target = sig.target;
+  reg->name = name;
+  reg->text = what;
+  reg->signature = sig.signature;
+  reg->is_noexcept = sig.is_noexcept;
+  reg->is_member = sig.is_member;
+  reg->arity = sig.arity;
+  reg->no_args_decide = sig.no_args_decide;
+  reg->no_args_target = sig.no_args_target;
+  reg->args_target = sig.args_target;
+  reg->session = this;
+  reg->loc = {file, line};
+  PrepareRegistration(reg.get(), sig);
+  Registration* raw = reg.get();
+  Insert(raw->site, raw);
+  if (info.alias && info.alias != info.site && !Lookup(info.alias)) Insert(info.alias, raw);
+  FilterAdd(raw->site);
+  if (regs_.empty()) ActiveAdd(1);
+  regs_.push_back(std::move(reg));
+  WatchClones(raw);
+  CheckInlinedCopies(raw);
+  return raw;
+}
+
+// Calls the compiler inlined never reach the hook, so they would run the
+// real code silently: said once per registration, from the debug
+// information (platform.h: FindInlinedCopies). A warning by default, since
+// the test may never exercise those callers; FailOnInlinedCopies(true)
+// makes it a usage failure at the REGISTER line.
+void Session::CheckInlinedCopies(Registration* reg) {
+  InlinedCopies found;
+  FindInlinedCopies(reg->entry, &found);
+  if (!found.checked) {
+    static std::atomic<bool> noted{false};
+    if (!noted.exchange(true)) {
+      std::fprintf(stderr,
+                   "%s:%d: MockItNow note: inlined copies of %s (and of any function "
+                   "registered later in this process without debug information) could "
+                   "not be checked: %s\n",
+                   reg->loc.file.c_str(), reg->loc.line, reg->name.c_str(),
+                   found.why.c_str());
+      std::fflush(stderr);
+    }
+    return;
+  }
+  if (found.copies.empty()) return;
+  const InlinedCopy& first = found.copies.front();
+  std::string hint = "MockItNow: `" + reg->name + "` is inlined into `" + first.caller +
+                     "` at " + (first.file.empty() ? "?" : first.file) + ":" +
+                     std::to_string(first.line);
+  if (found.copies.size() > 1)
+    hint += " (and " + std::to_string(found.copies.size() - 1) + " more place" +
+              (found.copies.size() > 2 ? "s)" : ")");
+  hint += ": calls there run the real code. Keep it out of line (mockitnow_instrument's "
+          "default inlining policy, without KEEP_INLINING), or mark it MOCKITNOW_MOCKABLE";
+  reg->inlined_hint = hint;
+  if (fail_on_inlined_copies) {
+    ReportUsage(hint, reg->loc.file.c_str(), reg->loc.line);
+  } else {
+    std::fprintf(stderr, "%s:%d: MockItNow warning\n%s\n", reg->loc.file.c_str(),
+                 reg->loc.line, hint.c_str());
+    std::fflush(stderr);
+  }
+}
+
+const void* ResolveVirtual(const std::type_info& cls, std::size_t offset,
+                           const void* object, std::string* error) {
+  const void* const* vtable = nullptr;
+  if (object) {
+    std::memcpy(&vtable, object, sizeof vtable);
+  } else {
+    std::string sym = std::string("_ZTV") + cls.name();
+    const void* v = dlsym(RTLD_DEFAULT, sym.c_str());
+    if (!v) {
+      *error = "it is a virtual member and the vtable of " + Prettify(Demangle(cls.name())) +
+               " is not visible to dlsym; register the implementation through an "
+               "object with REGISTER_VIRTUAL(object, Class::Method), or export the "
+               "executable's symbols (ENABLE_EXPORTS)";
+      return nullptr;
+    }
+    // The vtable's address point follows offset-to-top and the typeinfo.
+    vtable = reinterpret_cast<const void* const*>(static_cast<const char*>(v) +
+                                                   2 * sizeof(void*));
+  }
+  const void* fn;
+  std::memcpy(&fn, reinterpret_cast<const char*>(vtable) + offset, sizeof fn);
+  return fn;
+}
+
+}  // namespace internal
+}  // namespace MockItNow

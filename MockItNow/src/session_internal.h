@@ -1,0 +1,60 @@
+// What the library's own source files share and nothing else sees: the
+// dispatcher's global state (dispatch.cpp) as the registrations and the
+// Mocker's end use it, and the location format of every message. Not
+// installed: no header a user includes reaches it.
+#ifndef MOCKITNOW_SRC_SESSION_INTERNAL_H_
+#define MOCKITNOW_SRC_SESSION_INTERNAL_H_
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+#include <thread>
+
+#include "MockItNow/internal/core.h"
+
+namespace MockItNow {
+namespace internal {
+
+// dispatch.cpp: mockitnow_active counts the sessions with a registration.
+void ActiveAdd(int delta);
+
+// dispatch.cpp: the thunk's pre-dispatch filter, per registered hook site.
+void FilterAdd(const void* site);
+void FilterRemove(const void* site);
+
+// dispatch.cpp: waits until every call from another thread that may have
+// found a just-unpublished session holds its registration's in_flight
+// count; false if `until` passed first.
+bool WaitForPins(std::chrono::steady_clock::time_point until);
+
+// How long a Mocker's end waits for calls on other threads to leave its
+// mocks: MOCKITNOW_END_TIMEOUT_MS, default 10 s.
+std::chrono::milliseconds EndTimeout();
+
+// A session that cannot be freed, kept (reachable, never touched again).
+void Keep(Session* s);
+
+// This thread's session if it is live; forgets one that ended elsewhere.
+Session* LiveSession(ThreadState& ts);
+
+// Polls `done` until it holds (true) or `until` passes (false), without
+// keeping a core busy that the awaited thread may need.
+template <class Done>
+bool WaitUntil(Done done, std::chrono::steady_clock::time_point until) {
+  for (unsigned spins = 0; !done(); ++spins) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    if (spins < 10)
+      std::this_thread::yield();
+    else
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+  }
+  return true;
+}
+
+// "file:line", as every message prints a source location.
+std::string Loc(const SourceLoc& l);
+
+}  // namespace internal
+}  // namespace MockItNow
+
+#endif  // MOCKITNOW_SRC_SESSION_INTERNAL_H_
