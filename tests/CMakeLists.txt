@@ -232,6 +232,9 @@ set_tests_properties(no_harness.usage_error_exits_1 PROPERTIES LABELS unit)
 # Issue 4: the hard cases (label `hardcases`), in their own directory.
 add_subdirectory(hardcases)
 
+# Issue 16: the Catch2 and doctest reporters (label `reporters`).
+add_subdirectory(reporters)
+
 # Issue 17: the refusals are static_asserts in words, and the first error.
 # They depend on the compiler only (not on the build type, the ABI or the
 # backend), so they run on the Debug legs of the normal backend, where each
