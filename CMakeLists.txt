@@ -74,6 +74,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfig.cmake
 #   cmake -S . -B build --toolchain <prefix>/lib/cmake/MockItNow/toolchains/i386-linux.cmake
 install(FILES cmake/toolchains/i386-linux.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow/toolchains)
+# mockitnow.pc for builds without CMake (make + pkg-config).
+include(MockItNowPkgConfig)
 
 if(MOCKITNOW_BUILD_TESTS OR MOCKITNOW_BUILD_EXAMPLES)
   enable_testing()

@@ -72,3 +72,28 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CROSSCOMPILING_EMULATOR)
   # Debian's compilers): MockItNow's own objects must work in it.
   mockitnow_consumer_test(consumer_m32_pie MODE m32-pie)
 endif()
+
+# make + pkg-config, no CMake (issue 16): examples/make built against an
+# install of this build through its mockitnow.pc (RunMakeTest.cmake).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(_mockitnow_make_compiler clang)
+else()
+  set(_mockitnow_make_compiler gcc)
+endif()
+add_test(NAME install.make_pkg_config
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/make
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/make_pkg_config
+    -DCONFIG=$<CONFIG>
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DCOMPILER=${_mockitnow_make_compiler}
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_mockitnow_build_type}}"
+    "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+    -DINSTALL_LIBDIR=${CMAKE_INSTALL_LIBDIR}
+    "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/make/RunMakeTest.cmake)
+set_tests_properties(install.make_pkg_config PROPERTIES
+  LABELS install
+  TIMEOUT 600
+  RUN_SERIAL ON)  # installs and builds a project: do not compete with other tests
