@@ -56,3 +56,10 @@ foreach(_case "catch2|CATCH2|5" "doctest|DOCTEST|1")
                        reporters.${_fw}.golden_refuses_a_change
                        PROPERTIES LABELS reporters TIMEOUT 120)
 endforeach()
+
+# The README's "Using it with…" blocks are these suites' files (and
+# examples/make/Makefile): each block must be its file, byte for byte.
+add_test(NAME readme.blocks_match_tested_files
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+          -P ${PROJECT_SOURCE_DIR}/tests/CheckReadmeBlocks.cmake)
+set_tests_properties(readme.blocks_match_tested_files PROPERTIES LABELS reporters)

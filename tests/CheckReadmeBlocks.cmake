@@ -1,0 +1,43 @@
+# cmake -P script: every fenced block of README that follows a line
+# `<!-- tested: <path> -->` must be exactly the file <path> (relative to
+# ROOT), so what a reader copies is what a test builds. Fails if README has no
+# such block at all, or names a file that does not exist.
+# Variables: ROOT
+cmake_minimum_required(VERSION 3.20)
+
+file(READ "${ROOT}/README.md" readme)
+set(count 0)
+set(rest "${readme}")
+while(TRUE)
+  string(FIND "${rest}" "<!-- tested: " at)
+  if(at EQUAL -1)
+    break()
+  endif()
+  string(SUBSTRING "${rest}" ${at} -1 rest)
+  if(NOT rest MATCHES "^<!-- tested: ([^ ]+) -->\n```[a-z]*\n")
+    message(FATAL_ERROR "README.md: a `<!-- tested: ... -->` line not followed by a fenced block")
+  endif()
+  set(path "${CMAKE_MATCH_1}")
+  string(LENGTH "${CMAKE_MATCH_0}" head)
+  string(SUBSTRING "${rest}" ${head} -1 rest)
+  string(FIND "${rest}" "\n```\n" end)
+  if(end EQUAL -1)
+    message(FATAL_ERROR "README.md: the block of ${path} is not closed")
+  endif()
+  math(EXPR end "${end} + 1")
+  string(SUBSTRING "${rest}" 0 ${end} block)
+  string(SUBSTRING "${rest}" ${end} -1 rest)
+  if(NOT EXISTS "${ROOT}/${path}")
+    message(FATAL_ERROR "README.md: block for ${path}, which does not exist")
+  endif()
+  file(READ "${ROOT}/${path}" content)
+  if(NOT block STREQUAL content)
+    message(FATAL_ERROR "README.md: the block for ${path} differs from the file; copy the "
+                        "file into README.md again\n--- README ---\n${block}\n--- ${path} ---\n${content}")
+  endif()
+  math(EXPR count "${count} + 1")
+endwhile()
+if(count EQUAL 0)
+  message(FATAL_ERROR "README.md: no `<!-- tested: ... -->` block")
+endif()
+message(STATUS "README.md: ${count} blocks match their files")
