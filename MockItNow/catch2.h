@@ -35,6 +35,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <mutex>
 #include <set>
 #include <string>
@@ -62,7 +63,9 @@ class Catch2Reporter : public Reporter {
       handler.handleMessage(Catch::ResultWas::ExplicitFailure, f.message);
       handler.setCompleted();  // not complete(): that may throw
     } catch (...) {
-      // No Catch2 test running (a Mocker outside a test case): nothing to tell.
+      // No Catch2 test is running (a Mocker outside a test case): stderr.
+      std::fprintf(stderr, "%s:%d: MockItNow failure (%s) outside a Catch2 test case\n%s\n",
+                   f.file.c_str(), f.line, KindName(f.kind), f.message.c_str());
     }
   }
 
