@@ -47,6 +47,11 @@ namespace MockItNow {
 // Reports each failure as a failed, non-aborting Catch2 assertion at the
 // failure's file:line (Catch2's own `-a`/`-x` abort is not honoured from here:
 // a reporter must not throw).
+// Installed by including this header. A test that installs a reporter of its
+// own gets this one back from SetReporter, to restore it:
+//   MockItNow::Reporter* previous = MockItNow::SetReporter(&mine);
+//   ...
+//   MockItNow::SetReporter(previous);  // the Catch2 reporter again
 class Catch2Reporter : public Reporter {
  public:
   void ReportFailure(const Failure& f) override {
