@@ -72,6 +72,27 @@ std::string NotCode(const void* p) {
          "address, or a function pointer cast from something else?)";
 }
 
+bool IsNopPad(const Byte* p) {
+  int n = 0;
+  while (n < 5) {
+    const Byte* q = p + n;
+    int len = 0;
+    if (q[0] == 0x90) {
+      len = 1;
+    } else if (q[0] == 0x66 && q[1] == 0x90) {
+      len = 2;
+    } else if (q[0] == 0x0f && q[1] == 0x1f) {
+      if (q[2] == 0x00) len = 3;
+      else if (q[2] == 0x40) len = 4;
+      else if (q[2] == 0x44 && q[3] == 0x00) len = 5;
+    }
+    if (len == 0 || n + len > 5) return false;  // not a NOP, or longer than the pad
+    n += len;
+  }
+  return true;
+}
+
+
 SafeReader::SafeReader() {
   if (pipe(fds_) != 0) fds_[0] = fds_[1] = -1;
 }

@@ -36,6 +36,14 @@ class SafeReader {
   int fds_[2];
 };
 
+// True if the 5 bytes at `p` are whole NOP instructions (and nothing else):
+// 90, 66 90, 0f 1f 00, 0f 1f 40 xx, 0f 1f 44 00 xx.
+bool IsNopPad(const Byte* p);
+
+// True if `p` is a patchable pad: NOPs, or patched by us (patch-x86.cpp,
+// fentry backend only). Read under the lock every pad write takes.
+bool IsPad(const Byte* p);
+
 // If `p` is a PLT stub (ff 25 / bnd ff 25 through a GOT slot, optionally
 // after endbr; on i386 also ff a3, through %ebx = the module's GOT), what
 // it jumps to, following up to four stubs; otherwise `p` itself.

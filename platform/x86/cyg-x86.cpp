@@ -213,6 +213,11 @@ EntryInfo DecodeEntry(const void* fn) {
     info.error = "the function address is null";
     return info;
   }
+  // Not a byte is read from what is not code (a data address, a bad cast).
+  if (!IsExecutableCode(fn)) {
+    info.error = x86::NotCode(fn);
+    return info;
+  }
   SafeReader mem;
   const Byte* entry = FollowPlt(static_cast<const Byte*>(fn), mem);
   if (!IsExecutableCode(entry)) {

@@ -74,28 +74,6 @@ std::string FirstBytes(const Byte* p) {
   return s;
 }
 
-// True if the 5 bytes at `p` are whole NOP instructions (and nothing else):
-// 90, 66 90, 0f 1f 00, 0f 1f 40 xx, 0f 1f 44 00 xx.
-bool IsNopPad(const Byte* p) {
-  int n = 0;
-  while (n < 5) {
-    const Byte* q = p + n;
-    int len = 0;
-    if (q[0] == 0x90) {
-      len = 1;
-    } else if (q[0] == 0x66 && q[1] == 0x90) {
-      len = 2;
-    } else if (q[0] == 0x0f && q[1] == 0x1f) {
-      if (q[2] == 0x00) len = 3;
-      else if (q[2] == 0x40) len = 4;
-      else if (q[2] == 0x44 && q[3] == 0x00) len = 5;
-    }
-    if (len == 0 || n + len > 5) return false;  // not a NOP, or longer than the pad
-    n += len;
-  }
-  return true;
-}
-
 }  // namespace
 
 // clang's -fsanitize=function prologue (see the top of the file).
@@ -110,6 +88,11 @@ EntryInfo DecodeEntry(const void* fn) {
     info.error = "the function address is null";
     return info;
   }
+  // Not a byte is read from what is not code (a data address, a bad cast).
+  if (!IsExecutableCode(fn)) {
+    info.error = NotCode(fn);
+    return info;
+  }
   x86::SafeReader mem;
   const Byte* entry = x86::FollowPlt(static_cast<const Byte*>(fn), mem);
   if (!IsExecutableCode(entry)) {
@@ -119,14 +102,11 @@ EntryInfo DecodeEntry(const void* fn) {
   const Byte* q = SkipEndbr(SkipUbsanSignature(SkipEndbr(entry)));
   const Byte* target = nullptr;
   const Byte* site = nullptr;
-  if ((q[0] == 0xe8 || q[0] == 0xe9) && IsArmedPad(q)) {
-    // Our own patch: it may call the hook through a nearby trampoline, or
-    // (e9, the fast redirect) jump to a fast stub.
-    info.entry = entry;
-    info.site = q + 5;
-    info.pad = q;
-    return info;
-  } else if (IsNopPad(q)) {
+  if (x86::IsPad(q)) {
+    // NOPs, or our own patch of them (a call to the hook, maybe through a
+    // nearby trampoline, or the fast redirect's jmp): decided under the lock
+    // every pad write takes, so another thread arming or disarming it at
+    // this moment cannot make a pad look like an -mfentry call.
     info.entry = entry;
     info.site = q + 5;
     info.pad = q;

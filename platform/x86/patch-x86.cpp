@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "MockItNow/internal/platform.h"
+#include "platform/x86/code-x86.h"
 
 namespace MockItNow {
 namespace internal {
@@ -305,6 +306,11 @@ void DisarmPad(const unsigned char* pad) {
 bool IsArmedPad(const unsigned char* pad) {
   std::lock_guard<std::mutex> lock(Mutex());
   return Patches().count(pad) != 0;
+}
+
+bool x86::IsPad(const unsigned char* p) {
+  std::lock_guard<std::mutex> lock(Mutex());
+  return Patches().count(p) != 0 || x86::IsNopPad(p);
 }
 
 }  // namespace internal
