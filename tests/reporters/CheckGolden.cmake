@@ -1,7 +1,8 @@
 # cmake -P script: runs PROGRAM (under EMULATOR when set), requires exit
 # status EXPECTED, and compares its output (stdout and stderr) with GOLDEN.
 #
-# In the output, ROOT/ (the source tree) is removed from every path, and
+# In the output, ROOT/ (the source tree, or any other checkout's) is removed
+# from every path, and
 # addresses and code bytes are replaced by 0xADDRESS and BYTES, and a line
 # of 20 or more separator characters (~ - . =) by 20 of them. In
 # GOLDEN, @name@ stands for the number of the line of MARKERS (a source file)
@@ -20,6 +21,10 @@ else()
 endif()
 execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 string(REPLACE "${ROOT}/" "" out "${out}")
+# A compiler cache shared between checkouts (tools/test-all keeps one with
+# CCACHE_BASEDIR) may hand back an object compiled in another checkout, whose
+# __FILE__ names that one: any directory before tests/ goes too.
+string(REGEX REPLACE "[^ \n\t(]*/tests/reporters/" "tests/reporters/" out "${out}")
 # What differs from run to run and from compiler to compiler: addresses, and
 # the first bytes of an uninstrumented function.
 string(REGEX REPLACE "0x[0-9a-f]+" "0xADDRESS" out "${out}")
