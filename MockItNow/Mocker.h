@@ -8,7 +8,12 @@
 #define MOCKITNOW_MOCKER_H_
 
 #include <any>
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -578,7 +583,158 @@ class OutArg {
   T value_;
 };
 
+// MockItNow::That(matcher): see That() below. The slot holds the object a
+// RECORD argument is converted from; its value is a sentinel where the type
+// has one, so that a by-value copy of it is still recognised.
+inline unsigned NextThatSerial() {
+  static std::atomic<unsigned> serial{0};
+  return ++serial;
+}
+template <class U>
+constexpr bool kThatSentinel =
+    (std::is_integral_v<U> && !std::is_same_v<U, bool> && sizeof(U) >= 4) ||
+    (std::is_enum_v<U> && sizeof(U) >= 4) || std::is_same_v<U, float> ||
+    std::is_same_v<U, double> ||
+    (std::is_pointer_v<U> && !std::is_function_v<std::remove_pointer_t<U>>) ||
+    std::is_same_v<U, std::string>;
+
+template <class U>
+class ThatSlot : public OutSlotBase {
+ public:
+  using Fn = std::function<bool(const U&, std::string*)>;
+  ThatSlot(Fn fn, std::string description, bool foreign)
+      : fn_(std::move(fn)), description_(std::move(description)), foreign_(foreign) {
+    const unsigned serial = NextThatSerial();
+    if constexpr (std::is_pointer_v<U> && kThatSentinel<U>) {
+      // A pointer to zeroed memory of its own: unique, and harmless if an
+      // unregistered function reads through it.
+      using P = std::remove_cv_t<std::remove_pointer_t<U>>;
+      std::size_t bytes = 16;
+      if constexpr (IsComplete<P>::value && !std::is_void_v<P>) bytes += sizeof(P);
+      buffer_.resize(bytes / sizeof(std::max_align_t) + 1);  // value-initialised: zero
+      value_ = reinterpret_cast<U>(const_cast<unsigned char*>(
+          reinterpret_cast<const unsigned char*>(buffer_.data())));
+    } else if constexpr (std::is_same_v<U, std::string>) {
+      value_ = "\x01MockItNow::That#" + std::to_string(serial);
+    } else if constexpr (std::is_floating_point_v<U>) {
+      // A quiet NaN whose payload is the serial.
+      value_ = std::numeric_limits<U>::quiet_NaN();
+      unsigned char b[sizeof(U)];
+      std::memcpy(b, &value_, sizeof(U));
+      b[0] = static_cast<unsigned char>(serial);
+      b[1] = static_cast<unsigned char>(serial >> 8);
+      std::memcpy(&value_, b, sizeof(U));
+    } else if constexpr (kThatSentinel<U>) {
+      // An integer no test writes by accident: a fixed pattern and the serial.
+      std::uint64_t bits = 0x7A11C0DE5EED0000ull ^ (std::uint64_t{serial} * 0x9E3779B1u);
+      std::memcpy(&value_, &bits, sizeof(U));
+    }
+  }
+  const void* address() const override { return &value_; }
+  const std::type_info& type() const override { return typeid(U); }
+  std::any value() const override { return {}; }
+  bool IsThat() const override { return true; }
+  bool Identifies(const void* arg, bool* weak) const override {
+    *weak = !kThatSentinel<U>;
+    if constexpr (std::is_same_v<U, std::string>)
+      return *static_cast<const std::string*>(arg) == value_;
+    else if constexpr (kThatSentinel<U>)
+      return std::memcmp(arg, &value_, sizeof(U)) == 0;
+    else
+      return true;
+  }
+  const void* Matcher() const override { return &fn_; }
+  const std::string& Description() const override { return description_; }
+  bool Foreign() const override { return foreign_; }
+  U* get() { return &value_; }
+
+ private:
+  U value_{};
+  std::vector<std::max_align_t> buffer_;
+  Fn fn_;
+  std::string description_;
+  bool foreign_;
+};
+
+template <class X>
+struct IsPredicateArg : std::false_type {};
+template <class F>
+struct IsPredicateArg<PredicateArg<F>> : std::true_type {};
+
+template <class M>
+class ThatArg {
+ public:
+  explicit ThatArg(M m) : m_(std::move(m)) {}
+  // A by-value or const-reference parameter of type U (an rvalue reference
+  // cannot bind to it).
+  template <class U>
+  operator U&() const {
+    return *Make<std::remove_cv_t<U>>();
+  }
+
+ private:
+  template <class U>
+  U* Make() const {
+    static_assert(IsComplete<U>::value && std::is_default_constructible_v<U>,
+                  "MockItNow::That() stands for an argument whose type is complete and "
+                  "default-constructible; match other arguments with "
+                  "MOCKITNOW_EXPECT_CALL(...).With(...)");
+    if constexpr (IsComplete<U>::value && std::is_default_constructible_v<U>) {
+      typename ThatSlot<U>::Fn fn;
+      std::string description;
+      bool foreign = false;
+      if constexpr (std::is_same_v<M, AnyArg>) {
+        fn = [](const U&, std::string*) { return true; };
+        description = "_";
+      } else if constexpr (IsPredicateArg<M>::value) {
+        auto p = m_.fn;
+        fn = [p](const U& v, std::string*) { return static_cast<bool>(p(v)); };
+        description = m_.description;
+      } else if constexpr (ForeignMatcher<M, U>::value) {
+        fn = ForeignMatcher<M, U>::Bind(m_, &description);
+        foreign = true;
+      } else {
+        static_assert(std::is_invocable_r_v<bool, const M&, const U&>,
+                      "MockItNow::That() takes MockItNow::Any, MockItNow::Matches(fn), "
+                      "a predicate on the argument's type, or a Google Mock matcher "
+                      "(include <MockItNow/gmock.h>)");
+        M p = m_;
+        fn = [p](const U& v, std::string*) { return static_cast<bool>(p(v)); };
+        description = "<predicate>";
+      }
+      Session& s = RequireSession("MockItNow::That()", __FILE__, __LINE__);
+      if (s.phase != Phase::kRecord)
+        throw UsageError(
+            "MockItNow: MockItNow::That() outside RECORD: it stands for an argument "
+            "of a recorded call; outside RECORD match arguments with "
+            "MOCKITNOW_EXPECT_CALL(...).With(...)");
+      auto slot = std::make_unique<ThatSlot<U>>(std::move(fn), std::move(description),
+                                                foreign);
+      U* p = slot->get();
+      s.AddOutSlot(std::move(slot));
+      return p;
+    } else {
+      return nullptr;
+    }
+  }
+  M m_;
+};
+
 }  // namespace internal
+
+// In a RECORD call, stands for an argument that is matched rather than
+// compared: a Google Mock matcher (with <MockItNow/gmock.h>), a predicate on
+// the argument's type, MockItNow::Matches(fn, "description") or
+// MockItNow::Any. A reference parameter is recognised by address, a
+// by-value one by a sentinel value (integers of 4 bytes or more, float,
+// double, pointers, std::string); a bool, a small integer or a class taken
+// by value only when no other parameter of the call has its type.
+//
+//   RECORD { EXPECT_RETURN(Load(MockItNow::That(testing::EndsWith(".cfg"))), true); }
+template <class M>
+internal::ThatArg<internal::Decay<M>> That(M&& matcher) {
+  return internal::ThatArg<internal::Decay<M>>(std::forward<M>(matcher));
+}
 
 // In a RECORD call, stands for an out-parameter that REPLAY fills in.
 //

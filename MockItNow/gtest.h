@@ -1,4 +1,5 @@
-// MockItNow with Google Test: failures become Google Test failures.
+// MockItNow with Google Test: failures become Google Test failures, and
+// values print with Google Test's printer.
 //
 // Include this instead of <MockItNow/MockItNow.h> in Google Test files. Every
 // MockItNow failure is then reported with ADD_FAILURE_AT at the file:line the
@@ -29,8 +30,23 @@ inline GTestReporter& GTestReporterInstance() {
 // Installed once per program, during static initialisation.
 inline const bool kGTestReporterInstalled =
     (SetReporter(&GTestReporterInstance()), true);
+
+// Values of class type print with Google Test's universal printer, as in
+// gtest's own failures: a PrintTo or operator<< the test defines for its
+// type, containers, tuples, optionals and smart pointers by content.
+// Scalars, pointers and strings keep MockItNow's forms (a C string by
+// content, a pointer with its type).
+template <class T>
+struct ForeignPrinter<T, std::enable_if_t<std::is_class_v<T> && IsComplete<T>::value>>
+    : std::true_type {
+  static std::string Print(const T& v) { return ::testing::PrintToString(v); }
+};
 }  // namespace internal
 
 }  // namespace MockItNow
+
+#if defined(GOOGLEMOCK_INCLUDE_GMOCK_GMOCK_H_)
+#include "MockItNow/gmock.h"  // gMock is here: take its matchers too
+#endif
 
 #endif  // MOCKITNOW_GTEST_H_

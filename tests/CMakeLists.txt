@@ -72,6 +72,8 @@ set(MOCKITNOW_TESTS
   overloads
   api_suite
   inlined
+  matchers
+  printers
 )
 if(CMAKE_SIZEOF_VOID_P EQUAL 4)
   list(APPEND MOCKITNOW_TESTS i386_conventions)
@@ -117,6 +119,10 @@ set(MOCKITNOW_CUT_opaque cut/opaque.c cut/opaque_c_callers.c cut/opaque_callers.
 set(MOCKITNOW_CUT_overloads cut/overloads.cpp cut/overloads_callers.cpp)
 # One function per kind of parameter and return type (the API suite).
 set(MOCKITNOW_CUT_api_suite cut/api_suite.cpp)
+# Google Mock's matchers and Google Test's printer (MockItNow/gmock.h).
+set(MOCKITNOW_CUT_matchers cut/matchers.cpp cut/matchers_callers.cpp)
+set(MOCKITNOW_LIBS_matchers GTest::gmock)
+set(MOCKITNOW_LIBS_printers mockitnow_cut_matchers)
 set(MOCKITNOW_CUT_members cut/members.cpp cut/members_callers.cpp)
 set(MOCKITNOW_CUT_returns cut/returns.cpp cut/returns_callers.cpp)
 set(MOCKITNOW_CUT_params cut/params.cpp cut/params_callers.cpp)
@@ -235,6 +241,13 @@ add_test(NAME no_harness.usage_error_exits_1
           "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DEXPECTED=1
           -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExitStatus.cmake)
 set_tests_properties(no_harness.usage_error_exits_1 PROPERTIES LABELS unit)
+# MockItNow's own printer, with no Google Test in the program (golden; the
+# exit status counts the mismatches).
+add_executable(printers_plain printers_plain.cpp)
+target_link_libraries(printers_plain PRIVATE mockitnow_cut_matchers MockItNow::MockItNow)
+add_test(NAME printers_plain.golden COMMAND printers_plain)
+set_tests_properties(printers_plain.golden PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "7 golden values printed as expected")
 
 # Issue 4: the hard cases (label `hardcases`), in their own directory.
 add_subdirectory(hardcases)

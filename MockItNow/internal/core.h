@@ -41,8 +41,11 @@ struct SourceLoc {
 // A predicate on one argument, with its parameter type kept for checking.
 struct ErasedPredicate {
   const std::type_info* type = nullptr;
-  std::function<bool(const void*)> fn;
+  // Whether the value matches; a matcher that explains a mismatch (Google
+  // Mock's) writes the explanation to its second argument.
+  std::function<bool(const void*, std::string*)> fn;
   std::string description;
+  bool foreign = false;  // a matcher of another library: described, not "satisfied"
 };
 
 // One registered function.
@@ -277,6 +280,26 @@ class OutSlotBase {
   virtual const void* address() const = 0;
   virtual const std::type_info& type() const = 0;
   virtual std::any value() const = 0;
+  // MockItNow::That(matcher) uses the same slots: the object a RECORD call's
+  // argument was converted from, recognised by its address (a reference
+  // parameter) or by the sentinel value it holds (a by-value one).
+  virtual bool IsThat() const { return false; }
+  // That(): whether a by-value argument's bytes are this slot's sentinel.
+  // `weak`: the type has no value that can serve as a sentinel (bool, a
+  // class), so only its type tells it.
+  virtual bool Identifies(const void* arg, bool* weak) const {
+    (void)arg;
+    *weak = false;
+    return false;
+  }
+  // That(): the matcher, as std::function<bool(const D&, std::string*)>,
+  // and its description.
+  virtual const void* Matcher() const { return nullptr; }
+  virtual const std::string& Description() const {
+    static const std::string none;
+    return none;
+  }
+  virtual bool Foreign() const { return false; }
   // Set when a recorded call took the slot as an out-parameter; a slot no
   // call took was given to a by-value parameter (or to an unrecorded call).
   mutable bool taken = false;
@@ -344,8 +367,16 @@ class Session {
   ExpectationBase* LastRecorded() const { return last_recorded_; }
   const OutSlotBase* FindOutSlot(const void* address) const;
   OutSlotBase* AddOutSlot(std::unique_ptr<OutSlotBase> slot);
-  // Counts the Out() slots no recorded call took, and marks them taken.
-  std::size_t DropUntakenOutSlots();
+  // Counts the Out() and That() slots no recorded call took, and marks them
+  // taken; `that` tells whether a That() slot was among them.
+  std::size_t DropUntakenOutSlots(bool* that = nullptr);
+  // That() slots: the one whose object a reference argument refers to, or
+  // the one a by-value argument's value identifies (`ambiguous` when more
+  // than one could be it). Marks the slot taken.
+  bool HasThatSlots() const { return that_slots_ != 0; }
+  const OutSlotBase* FindThatSlot(const void* address, const std::type_info& type) const;
+  const OutSlotBase* FindThatByValue(const void* arg, const std::type_info& type,
+                                     bool weak_allowed, bool* ambiguous) const;
 
   Phase phase = Phase::kSetup;
   bool ordered = true;
@@ -384,6 +415,7 @@ class Session {
   std::size_t unordered_start_ = 0;  // sequence_[0, this) is saturated
   ExpectationBase* last_recorded_ = nullptr;
   std::vector<std::unique_ptr<OutSlotBase>> out_slots_;
+  std::size_t that_slots_ = 0;  // how many of them That() made
   // Open-addressing hash table, site -> registration, read by the
   // dispatcher on any thread while the session's thread may insert: a slot's
   // key is stored after its value, a grown table is published whole, and the

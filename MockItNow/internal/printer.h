@@ -8,7 +8,9 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <iterator>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -71,6 +73,64 @@ std::string DeclaredTypeName() {
 template <class T>
 std::string PrintValue(const T& v);
 
+// A printer of another library for class types. MockItNow/gtest.h
+// specialises it with Google Test's universal printer, so that a type
+// taught to gtest (PrintTo, operator<<) prints in MockItNow's messages as
+// it does in gtest's. A specialisation has value true and
+//   static std::string Print(const T&);
+template <class T, class = void>
+struct ForeignPrinter : std::false_type {};
+
+// Standard containers, pairs, tuples and optionals print by content in the
+// shape Google Test gives them ({ 1, 2 }, (1, "a"), (nullopt)).
+template <class T, class = void>
+struct IsRange : std::false_type {};
+template <class T>
+struct IsRange<T, std::void_t<decltype(std::begin(std::declval<const T&>()) !=
+                                       std::end(std::declval<const T&>())),
+                              typename T::value_type>> : std::true_type {};
+template <class T>
+struct IsTupleLike : std::false_type {};
+template <class... A>
+struct IsTupleLike<std::tuple<A...>> : std::true_type {};
+template <class A, class B>
+struct IsTupleLike<std::pair<A, B>> : std::true_type {};
+
+template <class T>
+std::string PrintRange(const T& r) {
+  std::string s = "{";
+  std::size_t n = 0;
+  for (const auto& e : r) {
+    if (n == 32) {  // as Google Test: a long container is cut
+      s += ", ...";
+      break;
+    }
+    s += n++ ? ", " : " ";
+    s += PrintValue(e);
+  }
+  return s + (n ? " }" : "}");
+}
+template <class T>
+std::string PrintTuple(const T& t) {
+  std::string s = "(";
+  std::apply(
+      [&](const auto&... e) {
+        std::size_t i = 0;
+        ((s += i++ ? ", " : "", s += PrintValue(e)), ...);
+      },
+      t);
+  return s + ")";
+}
+template <class P>
+std::string PrintSmart(const P& p) {
+  if (!p) return "(nullptr)";
+  using E = typename P::element_type;
+  if constexpr (IsComplete<E>::value && !std::is_void_v<E> && !std::is_array_v<E>)
+    return "(ptr = " + PrintPointer(p.get()) + ", value = " + PrintValue(*p) + ")";
+  else
+    return "(" + PrintPointer(static_cast<const void*>(p.get())) + ")";
+}
+
 template <class T>
 struct Printer {
   static std::string Print(const T& v) {
@@ -105,6 +165,8 @@ struct Printer {
       std::string s = "\"";
       s.append(v.data(), v.size());
       return s + "\"";
+    } else if constexpr (std::is_class_v<T> && ForeignPrinter<T>::value) {
+      return ForeignPrinter<T>::Print(v);
     } else if constexpr (std::is_enum_v<T> && !HasOstream<T>::value) {
       return std::to_string(
           static_cast<long long>(static_cast<std::underlying_type_t<T>>(v)));
@@ -117,6 +179,10 @@ struct Printer {
       std::ostringstream os;
       os << v;
       return os.str();
+    } else if constexpr (IsRange<T>::value) {
+      return PrintRange(v);
+    } else if constexpr (IsTupleLike<T>::value) {
+      return PrintTuple(v);
     } else {
       return PrintBytes(std::addressof(v), sizeof(T));
     }
@@ -126,14 +192,30 @@ struct Printer {
 template <class T, class D>
 struct Printer<std::unique_ptr<T, D>> {
   static std::string Print(const std::unique_ptr<T, D>& p) {
-    return "unique_ptr " + PrintPointer(p.get());
+    if constexpr (ForeignPrinter<std::unique_ptr<T, D>>::value)
+      return ForeignPrinter<std::unique_ptr<T, D>>::Print(p);
+    else
+      return PrintSmart(p);
   }
 };
 
 template <class T>
 struct Printer<std::shared_ptr<T>> {
   static std::string Print(const std::shared_ptr<T>& p) {
-    return "shared_ptr " + PrintPointer(p.get());
+    if constexpr (ForeignPrinter<std::shared_ptr<T>>::value)
+      return ForeignPrinter<std::shared_ptr<T>>::Print(p);
+    else
+      return PrintSmart(p);
+  }
+};
+
+template <class T>
+struct Printer<std::optional<T>> {
+  static std::string Print(const std::optional<T>& o) {
+    if constexpr (ForeignPrinter<std::optional<T>>::value)
+      return ForeignPrinter<std::optional<T>>::Print(o);
+    else
+      return o ? "(" + PrintValue(*o) + ")" : "(nullopt)";
   }
 };
 

@@ -53,6 +53,21 @@ PredicateArg<F> Matches(F fn, std::string description = "<predicate>") {
 
 namespace internal {
 
+// A matcher of another library, taken wherever an argument is matched
+// (With(), MatchArg(), MockItNow::That()). MockItNow/gmock.h specialises it
+// for Google Mock's matchers, so that nothing of gMock is needed otherwise.
+// A specialisation for a matcher type M and an argument type D has value
+// true and
+//   static std::function<bool(const D&, std::string* explanation)>
+//       Bind(const M& m, std::string* description);
+template <class M, class D, class = void>
+struct ForeignMatcher : std::false_type {};
+
+// A matcher that fixes its own argument type (testing::Matcher<T>), so an
+// untyped handle (LAST_CALL()) can take it: `using type = T`.
+template <class M, class = void>
+struct ForeignTypedMatcher {};
+
 template <class T>
 using Decay = std::remove_cv_t<std::remove_reference_t<T>>;
 
@@ -159,13 +174,47 @@ struct CallableArg<R (C::*)(A)> {
   using type = Decay<A>;
 };
 
+template <class F, class = void>
+struct HasCallableArg : std::false_type {};
+template <class F>
+struct HasCallableArg<F, std::void_t<typename CallableArg<F>::type>> : std::true_type {};
+template <class M, class = void>
+struct IsForeignTyped : std::false_type {};
+template <class M>
+struct IsForeignTyped<M, std::void_t<typename ForeignTypedMatcher<M>::type>>
+    : std::true_type {};
+
 template <class F>
 ErasedPredicate ErasePredicate(F fn, std::string description) {
-  using A = typename CallableArg<std::decay_t<F>>::type;
   ErasedPredicate p;
-  p.type = &typeid(A);
-  p.fn = [fn](const void* v) { return static_cast<bool>(fn(*static_cast<const A*>(v))); };
-  p.description = std::move(description);
+  if constexpr (IsForeignTyped<F>::value) {
+    using A = Decay<typename ForeignTypedMatcher<F>::type>;
+    std::string described;
+    auto bound = ForeignMatcher<F, A>::Bind(fn, &described);
+    p.type = &typeid(A);
+    p.fn = [bound](const void* v, std::string* why) {
+      return bound(*static_cast<const A*>(v), why);
+    };
+    p.description = std::move(described);
+    p.foreign = true;
+  } else {
+    static_assert(HasCallableArg<std::decay_t<F>>::value,
+                  "MockItNow: MatchArg(index, m) on LAST_CALL() or EXPECT_RETURN takes a "
+                  "predicate with one parameter of the argument's type, or a "
+                  "testing::Matcher<T>; a polymorphic Google Mock matcher "
+                  "(testing::Gt(3), testing::Pointee(7)) needs the argument's type: "
+                  "write testing::Matcher<int*>(testing::Pointee(7)), use "
+                  "MOCKITNOW_EXPECT_CALL(fn).With(...), or pass MockItNow::That(matcher) "
+                  "as the argument of the recorded call");
+    if constexpr (HasCallableArg<std::decay_t<F>>::value) {
+      using A = typename CallableArg<std::decay_t<F>>::type;
+      p.type = &typeid(A);
+      p.fn = [fn](const void* v, std::string*) {
+        return static_cast<bool>(fn(*static_cast<const A*>(v)));
+      };
+      p.description = std::move(description);
+    }
+  }
   return p;
 }
 
@@ -208,8 +257,16 @@ class ArgMatcher {
     }
   }
   void SetPredicate(std::function<bool(const D&)> fn, std::string desc) {
+    pred_ = [fn = std::move(fn)](const D& v, std::string*) { return fn(v); };
+    desc_ = std::move(desc);
+    foreign_ = false;
+    kind_ = Kind::kPred;
+  }
+  // A matcher that describes itself ("is > 3") and may explain a mismatch.
+  void SetForeign(std::function<bool(const D&, std::string*)> fn, std::string desc) {
     pred_ = std::move(fn);
     desc_ = std::move(desc);
+    foreign_ = true;
     kind_ = Kind::kPred;
   }
   static std::string Name(std::size_t index) {
@@ -225,12 +282,20 @@ class ArgMatcher {
         if (why) *why = Name(index) + " was not read when it was recorded: matching it " +
                         NoArgsReason(reg);
         return false;
-      case Kind::kPred:
-        if (pred_(actual)) return true;
-        if (why)
-          *why = Name(index) + " is " + PrintValue(actual) +
-                 ", which does not satisfy " + desc_;
+      case Kind::kPred: {
+        std::string explanation;
+        if (pred_(actual, &explanation)) return true;
+        if (why) {
+          if (foreign_)
+            *why = Name(index) + " is " + PrintValue(actual) +
+                   (explanation.empty() ? "" : " (" + explanation + ")") +
+                   ", expected a value that " + desc_;
+          else
+            *why = Name(index) + " is " + PrintValue(actual) +
+                   ", which does not satisfy " + desc_;
+        }
         return false;
+      }
       case Kind::kValue:
         if constexpr (kStorable<D>) {
           bool comparable = true;
@@ -288,8 +353,9 @@ class ArgMatcher {
   Kind kind_ = Kind::kAny;
   Storage<D> value_;
   std::shared_ptr<std::string> text_;  // kText: what value_ points into
-  std::function<bool(const D&)> pred_;
+  std::function<bool(const D&, std::string*)> pred_;
   std::string desc_;
+  bool foreign_ = false;
 };
 
 // Whether a value of type V can be what a function returning R returns:
@@ -462,6 +528,34 @@ class TypedExpectation : public ExpectationBase {
     action_ = ActionKind::kInvoke;
     return *this;
   }
+  // Matches argument `index` (0-based, `this` not counted) with a predicate
+  // on its type or another library's matcher; the type is known here, so a
+  // polymorphic Google Mock matcher (MockItNow/gmock.h) is taken as it is:
+  //   MOCKITNOW_EXPECT_CALL(Store::Put).MatchArg(1, testing::Pointee(7));
+  template <class Mm>
+  TypedExpectation& MatchArg(std::size_t index, Mm m,
+                             std::string description = "<predicate>") {
+    if (!CheckIndex(index, "MatchArg")) return *this;
+    ForIndex<kArity>(index, [&](auto I) {
+      using D = Decay<Param<I>>;
+      auto& matcher = std::get<I + kSelf>(matchers_);
+      (void)matcher;
+      if constexpr (ForeignMatcher<Mm, D>::value) {
+        std::string described;
+        auto bound = ForeignMatcher<Mm, D>::Bind(m, &described);
+        matcher.SetForeign(std::move(bound), std::move(described));
+      } else if constexpr (std::is_invocable_r_v<bool, const Mm&, const D&>) {
+        matcher.SetPredicate([m](const D& v) { return static_cast<bool>(m(v)); },
+                             description);
+      } else {
+        Usage("MatchArg(" + std::to_string(index) + "): argument " +
+              std::to_string(index) + " of " + reg_->name + " is " + TypeName<D>() +
+              ", which the matcher or predicate given (" +
+              Prettify(Demangle(typeid(Mm).name())) + ") cannot take");
+      }
+    });
+    return *this;
+  }
   TypedExpectation& CallOriginal() {
     SetCallOriginal();
     return *this;
@@ -551,8 +645,12 @@ class TypedExpectation : public ExpectationBase {
         return;
       }
       auto fn = pred.fn;
-      std::get<I + kSelf>(matchers_).SetPredicate(
-          [fn](const D& v) { return fn(&v); }, pred.description);
+      auto erased = [fn](const D& v, std::string* why) { return fn(&v, why); };
+      if (pred.foreign)
+        std::get<I + kSelf>(matchers_).SetForeign(erased, pred.description);
+      else
+        std::get<I + kSelf>(matchers_).SetPredicate(
+            [erased](const D& v) { return erased(v, nullptr); }, pred.description);
     });
   }
   void SetOutErased(std::size_t index, const std::any& value) override {
@@ -640,11 +738,18 @@ class TypedExpectation : public ExpectationBase {
   // become out-parameters.
   void CaptureRecorded(ArgsRef& args, Session* s) {
     CaptureImpl(args, s, std::make_index_sequence<kArity>{});
-    if (s->DropUntakenOutSlots()) {
-      Usage("MockItNow::Out() was given to a parameter of " + reg_->name +
-            " taken by value (or to a call before it that was not recorded); Out() "
-            "stands for an out-parameter, a pointer or non-const reference the call "
-            "writes through: pass the value itself to expect it");
+    bool that = false;
+    if (s->DropUntakenOutSlots(&that)) {
+      if (that)
+        Usage("MockItNow::That() was given to a call before " + reg_->name +
+              " that was not recorded (a function that is not registered), or to a "
+              "parameter it cannot stand for (an rvalue reference): That(matcher) "
+              "stands for an argument of a recorded call");
+      else
+        Usage("MockItNow::Out() was given to a parameter of " + reg_->name +
+              " taken by value (or to a call before it that was not recorded); Out() "
+              "stands for an out-parameter, a pointer or non-const reference the "
+              "call writes through: pass the value itself to expect it");
     }
   }
 
@@ -849,8 +954,17 @@ class TypedExpectation : public ExpectationBase {
       auto fn = m.fn;
       matcher.SetPredicate([fn](const D& v) { return static_cast<bool>(fn(v)); },
                            m.description);
+    } else if constexpr (ForeignMatcher<Decay<Mm>, D>::value) {
+      std::string description;
+      auto bound = ForeignMatcher<Decay<Mm>, D>::Bind(m, &description);
+      matcher.SetForeign(std::move(bound), std::move(description));
     } else {
-      matcher.SetValue(D(std::forward<Mm>(m)));
+      static_assert(std::is_constructible_v<D, Mm&&>,
+                    "MockItNow: With() takes, for each argument, a value of its type, "
+                    "MockItNow::Any, MockItNow::Matches(predicate), or a Google Mock "
+                    "matcher (include <MockItNow/gmock.h> for those)");
+      if constexpr (std::is_constructible_v<D, Mm&&>)
+        matcher.SetValue(D(std::forward<Mm>(m)));
     }
   }
   template <class X>
@@ -900,9 +1014,50 @@ class TypedExpectation : public ExpectationBase {
     (void)s;
     (CaptureOne<Is>(std::get<Is + kSelf>(a), s), ...);
   }
+  // How many parameters are taken by value with the decayed type D: a
+  // MockItNow::That() of a type without a sentinel value (bool, a class) can
+  // only be told by its type when it is the only one.
+  template <class D, std::size_t... Is>
+  static constexpr std::size_t ByValueOfType(std::index_sequence<Is...>) {
+    return ((!std::is_reference_v<Param<Is>> && std::is_same_v<Decay<Param<Is>>, D>) +
+            ... + 0);
+  }
+  // MockItNow::That(matcher) given as this argument: the argument is matched.
+  template <std::size_t I, class A>
+  bool CaptureThat(A& arg, Session* s) {
+    using T = Param<I>;
+    using D = Decay<T>;
+    const OutSlotBase* slot = nullptr;
+    if constexpr (std::is_reference_v<T>) {
+      slot = s->FindThatSlot(static_cast<const void*>(std::addressof(arg)), typeid(D));
+    } else {
+      constexpr bool kAlone = ByValueOfType<D>(std::make_index_sequence<kArity>{}) == 1;
+      bool ambiguous = false;
+      slot = s->FindThatByValue(static_cast<const void*>(std::addressof(arg)), typeid(D),
+                                kAlone, &ambiguous);
+      if (ambiguous) {
+        Usage("MockItNow::That() was given to one of several parameters of " +
+              reg_->name + " taken by value as " + TypeName<D>() +
+              ", and which one cannot be told (a value of that type cannot be "
+              "marked): match them with MOCKITNOW_EXPECT_CALL(...).With(...) or "
+              "LAST_CALL().MatchArg(index, ...)");
+        return true;
+      }
+    }
+    if (!slot) return false;
+    using Fn = std::function<bool(const D&, std::string*)>;
+    const Fn& fn = *static_cast<const Fn*>(slot->Matcher());
+    if (slot->Foreign())
+      std::get<I + kSelf>(matchers_).SetForeign(fn, slot->Description());
+    else
+      std::get<I + kSelf>(matchers_).SetPredicate(
+          [fn](const D& v) { return fn(v, nullptr); }, slot->Description());
+    return true;
+  }
   template <std::size_t I, class A>
   void CaptureOne(A& arg, Session* s) {
     using T = Param<I>;
+    if (s->HasThatSlots() && CaptureThat<I>(arg, s)) return;
     if constexpr (kOutPointer<T>) {
       if (const OutSlotBase* slot = s->FindOutSlot(static_cast<const void*>(arg))) {
         SetOutErased(I, slot->value());

@@ -38,11 +38,15 @@ void Session::EnterPhase(Phase p, const char* file, int line) {
 
 void Session::LeavePhase(Phase p, bool unwinding) {
   if (p == Phase::kRecord) {
-    if (!unwinding && DropUntakenOutSlots()) {
-      ReportUsage("MockItNow: MockItNow::Out() was given to a call that recorded no "
-                  "out-parameter from it (a function that is not registered, or a "
-                  "parameter taken by value); Out() stands for a pointer or non-const "
-                  "reference that the call writes through",
+    bool that = false;
+    if (!unwinding && DropUntakenOutSlots(&that)) {
+      ReportUsage(that ? "MockItNow: MockItNow::That() was given to a call that was not "
+                         "recorded (a function that is not registered); That(matcher) "
+                         "stands for an argument of a call made inside RECORD"
+                       : "MockItNow: MockItNow::Out() was given to a call that recorded no "
+                         "out-parameter from it (a function that is not registered, or a "
+                         "parameter taken by value); Out() stands for a pointer or "
+                         "non-const reference that the call writes through",
                   phase_loc.file.c_str(), phase_loc.line);
     }
     phase = Phase::kSetup;
@@ -54,24 +58,64 @@ void Session::LeavePhase(Phase p, bool unwinding) {
 
 const OutSlotBase* Session::FindOutSlot(const void* address) const {
   for (auto& s : out_slots_)
-    if (s->address() == address) {
+    if (!s->IsThat() && s->address() == address) {
       s->taken = true;
       return s.get();
     }
   return nullptr;
 }
 
-std::size_t Session::DropUntakenOutSlots() {
+const OutSlotBase* Session::FindThatSlot(const void* address,
+                                         const std::type_info& type) const {
+  for (auto& s : out_slots_)
+    if (s->IsThat() && !s->taken && s->address() == address && s->type() == type) {
+      s->taken = true;
+      return s.get();
+    }
+  return nullptr;
+}
+
+const OutSlotBase* Session::FindThatByValue(const void* arg, const std::type_info& type,
+                                            bool weak_allowed, bool* ambiguous) const {
+  const OutSlotBase* found = nullptr;
+  std::size_t n = 0;
+  for (auto& s : out_slots_) {
+    if (!s->IsThat() || s->taken || s->type() != type) continue;
+    bool weak = false;
+    const bool same = s->Identifies(arg, &weak);
+    if (weak ? weak_allowed : same) {
+      if (!found) found = s.get();
+      ++n;
+    } else if (weak) {
+      // A value of this type cannot be told from another of its parameters:
+      // reported once, by the caller; the slot is spent.
+      s->taken = true;
+      *ambiguous = true;
+      return nullptr;
+    }
+  }
+  if (n > 1) {
+    found->taken = true;
+    *ambiguous = true;
+    return nullptr;
+  }
+  if (found) found->taken = true;
+  return found;
+}
+
+std::size_t Session::DropUntakenOutSlots(bool* that) {
   std::size_t n = 0;
   for (auto& s : out_slots_)
     if (!s->taken) {
       s->taken = true;
+      if (that && s->IsThat()) *that = true;
       ++n;
     }
   return n;
 }
 
 OutSlotBase* Session::AddOutSlot(std::unique_ptr<OutSlotBase> slot) {
+  if (slot->IsThat()) ++that_slots_;
   out_slots_.push_back(std::move(slot));
   return out_slots_.back().get();
 }
