@@ -1027,6 +1027,15 @@ class TypedExpectation : public ExpectationBase {
   bool CaptureThat(A& arg, Session* s) {
     using T = Param<I>;
     using D = Decay<T>;
+    if constexpr (!IsComplete<D>::value) {
+      return false;  // That() takes complete types only (static_assert there)
+    } else {
+      return CaptureThatOf<I, D>(arg, s);
+    }
+  }
+  template <std::size_t I, class D, class A>
+  bool CaptureThatOf(A& arg, Session* s) {
+    using T = Param<I>;
     const OutSlotBase* slot = nullptr;
     if constexpr (std::is_reference_v<T>) {
       slot = s->FindThatSlot(static_cast<const void*>(std::addressof(arg)), typeid(D));
