@@ -8,6 +8,9 @@
 #include <atomic>
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <pthread.h>
+#include <signal.h>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -244,4 +247,72 @@ TEST(Stress, RegisterWhileInterceptedThreadsCall) {
   EXPECT_EQ(stuck, 0);
   EXPECT_EQ(Stress::Work(5), kReal5);
   EXPECT_EQ(Stress::kMany[3](1), 7 + 13);  // Many_13: real again
+}
+
+namespace {
+std::atomic<long> g_signals{0};
+std::atomic<long> g_signal_real{0};
+std::atomic<long> g_signal_wrong{0};
+// Calls a mocked function of the same signature as the one the interrupted
+// loop calls, so that a handler taking the interrupted call's hand-off (or
+// leaving it empty) shows as a wrong value on either side, or a crash. A
+// signal that lands inside MockItNow's own code (its re-entrancy guard is
+// up) runs the real function: that is the rule, and counted apart.
+void CallMockedInHandler(int) {
+  const int v = Stress::kMany[0](3);
+  if (v == 3 * 7 + 10)  // Many_10, for real
+    g_signal_real.fetch_add(1, std::memory_order_relaxed);
+  else if (v != -2)
+    g_signal_wrong.fetch_add(1, std::memory_order_relaxed);
+  g_signals.fetch_add(1, std::memory_order_release);
+}
+}  // namespace
+
+// A signal storm: 10^5 signals sent on x86-64 (10^4 or more delivered) to a thread that calls a
+// mocked function in a loop, each handler calling another mocked function.
+// A handler can land between the hook's dispatcher and the trampoline it
+// jumps to; before the hand-off became a stack (core.h, PushHandoff) that
+// crashed in Trampoline::Handle (reg = 0) or gave the loop's call the
+// handler's registration.
+TEST(Stress, SignalHandlersCallingMockedFunctionsFindTheirOwnCall) {
+  const long kSent = 100000 / kSlow, kHandled = 10000 / kSlow;
+  struct sigaction sa = {}, old = {};
+  sa.sa_handler = &CallMockedInHandler;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  ASSERT_EQ(sigaction(SIGUSR1, &sa, &old), 0);
+  g_signals = 0;
+  g_signal_real = 0;
+  g_signal_wrong = 0;
+  long wrong = 0, calls = 0, sent = 0;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Stress::Work).DefaultReturn(-1);
+    REGISTER(*Stress::kMany[0]).DefaultReturn(-2);
+    std::atomic<bool> done{false};
+    const pthread_t target = pthread_self();
+    std::thread sender([&] {
+      // Signals pending twice are delivered once: send 10^5 and go on until
+      // 10^4 have been handled (bounded in time; the counts are checked).
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while ((sent < kSent || g_signals.load(std::memory_order_acquire) < kHandled) &&
+             std::chrono::steady_clock::now() < until) {
+        pthread_kill(target, SIGUSR1);
+        ++sent;
+      }
+      done = true;
+    });
+    while (!done.load(std::memory_order_relaxed)) {
+      if (Stress::Work(5) != -1) ++wrong;
+      ++calls;
+    }
+    sender.join();
+  }
+  sigaction(SIGUSR1, &old, nullptr);
+  EXPECT_GE(sent, kSent);
+  EXPECT_GE(g_signals.load(), kHandled) << "of " << sent << " sent";
+  EXPECT_EQ(g_signal_wrong.load(), 0);
+  EXPECT_LT(g_signal_real.load(), g_signals.load() / 2) << "most handlers' calls are mocked";
+  EXPECT_EQ(wrong, 0) << "of " << calls << " calls";
+  EXPECT_EQ(Stress::Work(5), kReal5);
 }

@@ -50,7 +50,7 @@ struct ConvFn;
 
 // ConvEntry<C, Core, R, P...>::Call: the entry point the thunk jumps to, with
 // convention C; a CRTP base of the trampoline `Core`, which provides
-// `TakeCurrent()` and `Handle(Registration*, P&...)`. By reference: no
+// `TakeCurrent()` and `Handle(ThreadState::Handoff, P&...)`. By reference: no
 // argument is copied on the way in.
 template <CallConv C, class Core, class R, class... P>
 struct ConvEntry;

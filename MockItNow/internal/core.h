@@ -179,10 +179,26 @@ class RecordAbort : public UsageError {
 struct ThreadState {
   bool guard = false;               // inside MockItNow: intercept nothing
   Session* session = nullptr;       // this thread's Mocker, if any
-  Registration* current = nullptr;  // set by dispatch, read by the trampoline
-  // Set by dispatch with `current` for a call from another thread than the
-  // session's (InterceptAllThreads): its in_flight count is held; the
-  // trampoline takes it (TakePin) and releases it when the mock has finished.
+  // The dispatcher hands the registration to the trampoline it jumps to
+  // here: a stack, not one word, so that a signal handler's mocked call,
+  // made between the two, pushes and pops above the interrupted call's entry
+  // and leaves it alone (PushHandoff, PopHandoff). `pin` is the
+  // registration whose in_flight count the dispatcher took for a call from
+  // another thread than the session's (InterceptAllThreads); the trampoline
+  // releases it when the mock has finished.
+  struct Handoff {
+    Registration* reg = nullptr;
+    Registration* pin = nullptr;
+  };
+  static constexpr unsigned kHandoffs = 8;  // nested handler calls in the window
+  Handoff handoff[kHandoffs] = {};
+  unsigned handoff_depth = 0;
+  // Calls that ran the real function because the stack was full (signal
+  // handlers nested deeper than kHandoffs in the window); the Mocker's end
+  // reports them.
+  unsigned handoff_overflow = 0;
+  // The -finstrument-functions backend hands the pin on through here from
+  // its hook to the typed target it resumes (TakePin).
   Registration* pin = nullptr;
   RecordScopeState* record_scope = nullptr;
   void* mocker = nullptr;           // the Mocker owning `session`
@@ -209,8 +225,34 @@ inline ThreadState& TS() {
   return state;
 }
 
-// The in_flight count the dispatcher took for this call, if any (null for a
-// call on the session's own thread); PinScope releases it.
+// Reserve, then write; read, then release: a signal between any two steps
+// finds the stack consistent, its own call using the entries above. The
+// signal fences keep the compiler from reordering the steps (a handler runs
+// on this thread, so no hardware ordering is needed).
+inline bool PushHandoff(ThreadState& ts, Registration* reg, Registration* pin) {
+  const unsigned d = ts.handoff_depth;
+  if (d >= ThreadState::kHandoffs) {
+    ++ts.handoff_overflow;
+    return false;
+  }
+  ts.handoff_depth = d + 1;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  ts.handoff[d].reg = reg;
+  ts.handoff[d].pin = pin;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  return true;
+}
+inline ThreadState::Handoff PopHandoff(ThreadState& ts) {
+  const unsigned d = ts.handoff_depth;
+  if (d == 0) return {};
+  ThreadState::Handoff h = ts.handoff[d - 1];
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  ts.handoff_depth = d - 1;
+  return h;
+}
+
+// The in_flight count the -finstrument-functions hook holds for this call,
+// if any (null for a call on the session's own thread); PinScope releases it.
 inline Registration* TakePin() {
   ThreadState& ts = TS();
   Registration* reg = ts.pin;
@@ -361,7 +403,9 @@ class Session {
               const SourceLoc& where);
   void ReportUsage(const std::string& message, const char* file, int line);
 
-  void EnterPhase(Phase phase, const char* file, int line);
+  // False when the block cannot start (inside a RECORD block): reported,
+  // and the enclosing block goes on as if it were not there.
+  bool EnterPhase(Phase phase, const char* file, int line);
   void LeavePhase(Phase phase, bool unwinding);
 
   ExpectationBase* LastRecorded() const { return last_recorded_; }
@@ -483,6 +527,7 @@ class PhaseScope {
   Session* session_;
   Phase phase_;
   bool done_ = false;
+  bool entered_ = false;  // false: nested in a RECORD block, reported
   int uncaught_;
 };
 

@@ -1105,15 +1105,11 @@ template <CallConv C, bool M, class R, class... P>
 struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
   using E = TypedExpectation<C, M, R, P...>;
 
-  static Registration* TakeCurrent() {
-    ThreadState& ts = TS();
-    Registration* reg = ts.current;
-    ts.current = nullptr;
-    return reg;
-  }
+  static ThreadState::Handoff TakeCurrent() { return PopHandoff(TS()); }
 
-  static R Handle(Registration* reg, std::remove_reference_t<P>&... p) {
-    PinScope pin(TakePin());  // a call from another thread: held to the end
+  static R Handle(ThreadState::Handoff h, std::remove_reference_t<P>&... p) {
+    Registration* reg = h.reg;
+    PinScope pin(h.pin);  // a call from another thread: held to the end
     GuardScope guard;
     typename E::ArgsRef args(p...);
     Session* s = reg->session;
@@ -1137,7 +1133,6 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
   // return type of the mocked function, so the compiler returns the value).
   static int Decide(Registration* reg) {
     ThreadState& ts = TS();
-    ts.current = nullptr;
     ts.no_args = {};
     ts.no_args.reg = reg;
     ts.no_args.pin = TakePin();  // released by Finish, or here for 0
@@ -1203,7 +1198,7 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
       ptr[i] = copied ? bytes + (p - from.bytes) : p;
     }
     (void)ptr;
-    return Handle(reg, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
+    return Handle({reg, TakePin()}, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
   }
 
   // How FinishWithArgs wants each parameter; the backend copies kValue ones

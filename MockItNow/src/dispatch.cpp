@@ -133,7 +133,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
       s->CloneEntered(site);
       return nullptr;
     }
-    ts.current = r;
+    if (!PushHandoff(ts, r, nullptr)) return nullptr;  // counted, reported at the end
     return r->target;
   }
   // Another thread's session (InterceptAllThreads): pinned (see g_pins)
@@ -151,8 +151,11 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
   }
   g_pins[slot].fetch_sub(1, std::memory_order_release);
   if (!r) return nullptr;
-  ts.pin = r;  // released by the trampoline when the mock has finished
-  ts.current = r;
+  // The pin is released by the trampoline when the mock has finished.
+  if (!PushHandoff(ts, r, r)) {
+    r->in_flight.fetch_sub(1, std::memory_order_release);
+    return nullptr;
+  }
   return r->target;
 }
 
@@ -171,8 +174,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(u
   if (!ts.guard && s && slot.owner.load(std::memory_order_acquire) == s &&
       !s->ended.load(std::memory_order_relaxed)) {
     if (Registration* r = slot.reg.load(std::memory_order_relaxed)) {
-      ts.current = r;
-      return r->target;
+      if (PushHandoff(ts, r, nullptr)) return r->target;
     }
   }
   void* site = const_cast<unsigned char*>(slot.site.load(std::memory_order_relaxed));

@@ -10,7 +10,20 @@
 namespace MockItNow {
 namespace internal {
 
-void Session::EnterPhase(Phase p, const char* file, int line) {
+bool Session::EnterPhase(Phase p, const char* file, int line) {
+  if (phase == Phase::kRecord) {
+    ReportUsage(p == Phase::kRecord
+                    ? "MockItNow: a RECORD block inside the RECORD block started at " +
+                          phase_loc.file + ":" + std::to_string(phase_loc.line) +
+                          "; record every call in one block (its calls are recorded "
+                          "in the outer block)"
+                    : "MockItNow: a REPLAY block inside the RECORD block started at " +
+                          phase_loc.file + ":" + std::to_string(phase_loc.line) +
+                          "; end the RECORD block first (its calls are recorded, not "
+                          "replayed)",
+                file, line);
+    return false;
+  }
   if (p == Phase::kRecord) {
     if (phase == Phase::kReplay || phase == Phase::kDone) {
       ReportUsage("MockItNow: RECORD after REPLAY; record every call before the "
@@ -34,6 +47,7 @@ void Session::EnterPhase(Phase p, const char* file, int line) {
   }
   phase = p;
   phase_loc = {file, line};
+  return true;
 }
 
 void Session::LeavePhase(Phase p, bool unwinding) {
@@ -186,12 +200,12 @@ PhaseScope::PhaseScope(Phase phase, const char* file, int line)
       phase_(phase),
       uncaught_(std::uncaught_exceptions()) {
   GuardScope guard;
-  session_->EnterPhase(phase, file, line);
+  entered_ = session_->EnterPhase(phase, file, line);
 }
 
 PhaseScope::~PhaseScope() {
   GuardScope guard;
-  session_->LeavePhase(phase_, std::uncaught_exceptions() > uncaught_);
+  if (entered_) session_->LeavePhase(phase_, std::uncaught_exceptions() > uncaught_);
 }
 
 }  // namespace internal
@@ -209,6 +223,7 @@ Mocker::Mocker(const char* file, int line) {
   s_ = std::make_unique<internal::Session>(file, line);
   ts.session = s_.get();
   ts.mocker = this;
+  ts.handoff_overflow = 0;
 }
 
 Mocker::~Mocker() {
@@ -240,6 +255,15 @@ Mocker::~Mocker() {
                     s.loc.file.c_str(), s.loc.line);
     }
     s.Verify();
+    if (!foreign && ts.handoff_overflow) {
+      s.ReportUsage("MockItNow: " + std::to_string(ts.handoff_overflow) +
+                        " mocked call(s) ran the real function: signal handlers that "
+                        "call mocked functions nested more than " +
+                        std::to_string(internal::ThreadState::kHandoffs) +
+                        " deep between the hook and the mock",
+                    s.loc.file.c_str(), s.loc.line);
+      ts.handoff_overflow = 0;
+    }
   }
   if (ts.session == &s) {
     ts.session = nullptr;

@@ -124,18 +124,18 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   void* target = mockitnow_dispatch(fn, nullptr);
   if (!target) return;
   ThreadState& ts = TS();
-  Registration* reg = ts.current;
+  const ThreadState::Handoff handoff = PopHandoff(ts);
+  Registration* reg = handoff.reg;
+  ts.pin = handoff.pin;  // to Decide or FinishWithArgs, or released below
   if (ts.bypass == reg->entry) {  // call-through: this entry runs the real body
     PinScope done(TakePin());
     ts.bypass = nullptr;
-    ts.current = nullptr;
     return;
   }
   void* here = _Unwind_FindEnclosingFunction(ra);
   if (here != reg->entry) {
     // An inlined (or cloned) copy of the function: nothing to return from.
     PinScope done(TakePin());
-    ts.current = nullptr;
     ReportOnce(reg, [&] {
       return "MockItNow: a copy of " + reg->name + " inlined or cloned into the "
              "function at " + Hex(here) + " ran for real: the mock cannot take "
@@ -150,7 +150,6 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   _Unwind_Backtrace(&Step, &w);
   if (w.state != 2) {
     PinScope done(TakePin());
-    ts.current = nullptr;
     ReportOnce(reg, [&] {
       return "MockItNow: cannot unwind from the hook in " + reg->name +
              " to its caller (no unwind information?); the call ran for real. "
@@ -174,12 +173,13 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
       }
       if (read) {
         ts.args_call.reg = reg;
-        ts.current = nullptr;
         mockitnow_cyg_resume(w.regs, reg->args_target);
       }
     }
     if (reg->no_args_decide(reg) == 0) return;  // call the original: run the body
     target = reg->no_args_target;
+  } else {
+    PushHandoff(ts, reg, TakePin());  // the typed trampoline pops it (just freed)
   }
   mockitnow_cyg_resume(w.regs, target);
 }
