@@ -8,6 +8,7 @@
 #include "test_support.h"
 
 using mockitnow_test::CollectFailures;
+using mockitnow_test::Contains;
 using mockitnow_test::Normalize;
 using Kind = MockItNow::Failure::Kind;
 
@@ -209,4 +210,58 @@ TEST(Messages, NamesAreDemangledAndPrettified) {
   using MockItNow::internal::Prettify;
   EXPECT_EQ(ParamsOf(Prettify(Demangle(typeid(bool(int, const std::string&)).name()))),
             "(int, std::string const&)");
+}
+
+// Issue 13: printed values are escaped and bounded, the same in every
+// reporter.
+TEST(Messages, NulAndControlCharactersAreEscaped) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Basics::Greet).With(std::string("a\0b", 3)).Return("x");
+    Basics::Greet(std::string("a\0c\n\"\x01\xff", 7));
+  }
+  ASSERT_EQ(c.failures.size(), 2u) << c.All();  // and the missing call
+  EXPECT_TRUE(Contains(Msg(c, 0), "  Mismatch: argument 0 is \"a\\0c\\n\\\"\\x01\\xFF\", "
+                                  "expected \"a\\0b\""))
+      << Msg(c, 0);
+}
+
+TEST(Messages, LongTextIsElidedAndWhereItDiffersIsShown) {
+  CollectFailures c;
+  std::string expected(1 << 20, 'a'), actual = expected;
+  actual[500000] = 'b';
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Basics::Greet).With(expected).Return("x");
+    Basics::Greet(actual);
+  }
+  ASSERT_FALSE(c.failures.empty());
+  const std::string m = Msg(c, 0);
+  EXPECT_LT(m.size(), 4096u) << m.size();
+  EXPECT_TRUE(Contains(m, "(1048576 bytes, 1048276 in the middle left out)")) << m;
+  EXPECT_TRUE(Contains(m, "first difference at byte 500000: \"aaaaaaaaaaaaaaaaaaaab"))
+      << m;
+}
+
+TEST(Messages, OneMockersFailuresAreBoundedInAll) {
+  CollectFailures c;
+  const std::string who(400, 'w');
+  constexpr int kCalls = 3000;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Greet);
+    RECORD {}
+    REPLAY {
+      for (int i = 0; i < kCalls; ++i) Basics::Greet(who);
+    }
+  }
+  ASSERT_EQ(c.failures.size(), static_cast<std::size_t>(kCalls));
+  std::size_t total = 0;
+  for (const auto& f : c.failures) total += f.message.size();
+  EXPECT_LT(total, 1024u * 1024u + kCalls * 200u) << total;
+  EXPECT_TRUE(Contains(c.failures.back().message,
+                       "[details left out: this Mocker's failures passed 1048576 bytes"))
+      << c.failures.back().message;
+  EXPECT_TRUE(Contains(c.failures.back().message, "Unexpected call to Basics::Greet"));
 }

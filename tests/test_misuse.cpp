@@ -91,6 +91,44 @@ TEST(Misuse, RecordAfterReplay) {
   EXPECT_TRUE(Contains(c.All(), "RECORD after REPLAY")) << c.All();
 }
 
+// A nested block is reported for what it is, and the outer RECORD goes on:
+// the calls after the inner block are still recorded (before, the inner
+// block's end left RECORD and they were "outside a RECORD block").
+TEST(Misuse, RecordInsideRecordIsReportedAndTheOuterBlockGoesOn) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    RECORD {
+      RECORD { EXPECT_RETURN(Basics::Add(1, 2), 30); }
+      EXPECT_RETURN(Basics::Add(3, 4), 70);
+    }
+    REPLAY {
+      EXPECT_EQ(Basics::Add(1, 2), 30);
+      EXPECT_EQ(Basics::Add(3, 4), 70);
+    }
+  }
+  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_TRUE(Contains(c.failures[0].message, "a RECORD block inside the RECORD block started at"))
+      << c.All();
+}
+
+TEST(Misuse, ReplayInsideRecordIsReported) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    RECORD {
+      EXPECT_RETURN(Basics::Add(1, 2), 30);
+      REPLAY { Basics::Add(5, 5); }  // recorded, not replayed: nothing expects it
+    }
+    REPLAY { EXPECT_EQ(Basics::Add(1, 2), 30); }
+  }
+  ASSERT_TRUE(c.Has(MockItNow::Failure::Kind::kUsage)) << c.All();
+  EXPECT_TRUE(Contains(c.All(), "a REPLAY block inside the RECORD block started at"))
+      << c.All();
+}
+
 TEST(Misuse, RecordWithoutReplay) {
   CollectFailures c;
   {

@@ -5,6 +5,7 @@
 // printer for the same kinds, without Google Test.
 #include <MockItNow/gtest.h>
 
+#include <cstring>
 #include <map>
 #include <memory>
 #include <optional>
@@ -136,4 +137,23 @@ TEST(GTestPrinter, SmartPointersByContent) {
     Matchers::Shared(nullptr);
   }
   EXPECT_EQ(Mismatch(c), "argument 0 is (nullptr), expected (ptr = ADDR, value = \"abc\")");
+}
+
+// Two NaNs print their bits, so a mismatch between them is readable.
+TEST(GTestPrinter, NaNsPrintTheirBits) {
+  CollectFailures c;
+  double a, b;
+  const unsigned long long ba = 0x7ff8000000000001ull, bb = 0x7ff8000000000002ull;
+  std::memcpy(&a, &ba, sizeof a);
+  std::memcpy(&b, &bb, sizeof b);
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Matchers::Score).With(1, "n", a).Return(0);
+    Matchers::Score(1, "n", b);
+  }
+  ASSERT_FALSE(c.failures.empty());
+  EXPECT_NE(c.failures[0].message.find("  Mismatch: argument 2 is nan (0x7ff8000000000002), "
+                                       "expected nan (0x7ff8000000000001)"),
+            std::string::npos)
+      << c.All();
 }

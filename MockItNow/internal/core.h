@@ -433,6 +433,9 @@ class Session {
   bool replay_seen = false;
   bool verified = false;
   unsigned failures = 0;
+  std::size_t reported_bytes = 0;  // the text of this session's failures so far
+  static constexpr std::size_t kMaxMessageBytes = 64 * 1024;
+  static constexpr std::size_t kMaxSessionBytes = 1024 * 1024;
   std::recursive_mutex mutex;  // taken by trampolines when intercept_all_threads
 
   // The Mocker's end, in this order (Mocker::~Mocker): Unpublish (no thread

@@ -6,9 +6,11 @@
 #ifndef MOCKITNOW_INTERNAL_PRINTER_H_
 #define MOCKITNOW_INTERNAL_PRINTER_H_
 
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -32,6 +34,13 @@ struct HasOstream<T, std::void_t<decltype(std::declval<std::ostream&>()
 
 std::string PrintBytes(const void* p, std::size_t n);
 std::string PrintCString(const char* s);
+// Quoted and escaped (NUL, control characters, bytes that are not UTF-8),
+// a long text elided in the middle with its length.
+std::string PrintString(const char* data, std::size_t n);
+// Where two texts first differ, with a little of each around it.
+std::string FirstDifference(const char* a, std::size_t na, const char* b, std::size_t nb);
+// A floating-point value's bits in hex (a NaN's payload).
+std::string PrintFloatBits(const void* p, std::size_t n);
 std::string PrintPointer(const void* p);
 // The readable name of a type ("Db*"). For an incomplete class, TypeName
 // asks for typeid of a pointer to it, which is valid where typeid of the
@@ -162,15 +171,18 @@ struct Printer {
                PrettyTypeName(typeid(T)) + ")";
     } else if constexpr (std::is_same_v<T, std::string> ||
                          std::is_same_v<T, std::string_view>) {
-      std::string s = "\"";
-      s.append(v.data(), v.size());
-      return s + "\"";
+      return PrintString(v.data(), v.size());
     } else if constexpr (std::is_class_v<T> && ForeignPrinter<T>::value) {
       return ForeignPrinter<T>::Print(v);
     } else if constexpr (std::is_enum_v<T> && !HasOstream<T>::value) {
       return std::to_string(
           static_cast<long long>(static_cast<std::underlying_type_t<T>>(v)));
     } else if constexpr (std::is_floating_point_v<T>) {
+      // Every NaN prints as "nan": its bits tell two NaNs apart.
+      if (v != v)
+        return std::string(std::signbit(v) ? "-nan (" : "nan (") +
+               PrintFloatBits(&v, std::numeric_limits<T>::digits == 64 ? 10 : sizeof(T)) +
+               ")";
       std::ostringstream os;
       os.precision(std::is_same_v<T, float> ? 9 : 17);
       os << v;

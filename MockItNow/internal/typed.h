@@ -269,6 +269,21 @@ class ArgMatcher {
     foreign_ = true;
     kind_ = Kind::kPred;
   }
+  // Long texts print elided: say where they differ.
+  static std::string TextDifference(const D& a, const D& b) {
+    if constexpr (std::is_same_v<D, std::string> || std::is_same_v<D, std::string_view>) {
+      if (a.size() > 512 || b.size() > 512)
+        return "; " + FirstDifference(a.data(), a.size(), b.data(), b.size());
+    } else if constexpr (kText) {
+      if (a && b) {
+        const std::size_t na = std::strlen(a), nb = std::strlen(b);
+        if (na > 512 || nb > 512) return "; " + FirstDifference(a, na, b, nb);
+      }
+    }
+    (void)a;
+    (void)b;
+    return "";
+  }
   static std::string Name(std::size_t index) {
     return index == ~std::size_t{0} ? std::string("the object (this)")
                                     : "argument " + std::to_string(index);
@@ -309,7 +324,7 @@ class ArgMatcher {
                      std::to_string(index) + ", predicate)";
             else
               *why = Name(index) + " is " + PrintValue(actual) + ", expected " +
-                     PrintValue(*value_);
+                     PrintValue(*value_) + TextDifference(actual, *value_);
           }
           return false;
         }

@@ -190,7 +190,23 @@ void Session::Verify() {
 void Session::Report(Failure::Kind kind, const std::string& message,
                      const SourceLoc& where) {
   ++failures;
-  GetReporter()->ReportFailure({kind, message, where.file, where.line});
+  // Bounded: one message at most kMaxMessageBytes, one Mocker's failures at
+  // most kMaxSessionBytes in all (then each keeps its first line), so that a
+  // failing loop over huge values cannot flood the log (values themselves
+  // are elided in the middle by the printer).
+  std::string text = message;
+  if (reported_bytes >= kMaxSessionBytes) {
+    text = text.substr(0, text.find('\n')) +
+           "\n  [details left out: this Mocker's failures passed " +
+           std::to_string(kMaxSessionBytes) + " bytes of text]";
+  } else if (text.size() > kMaxMessageBytes) {
+    const std::size_t total = text.size();
+    text.resize(kMaxMessageBytes);
+    text += "\n  [message cut at " + std::to_string(kMaxMessageBytes) + " of " +
+            std::to_string(total) + " bytes]";
+  }
+  reported_bytes += text.size();
+  GetReporter()->ReportFailure({kind, text, where.file, where.line});
 }
 
 void Session::ReportUsage(const std::string& message, const char* file, int line) {

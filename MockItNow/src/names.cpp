@@ -2,7 +2,9 @@
 // function and type names, bytes, C strings, pointers, source locations.
 #include <cxxabi.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <string>
 
@@ -81,9 +83,91 @@ std::string PrintBytes(const void* p, std::size_t n) {
   return s + ">";
 }
 
+namespace {
+// The length of the valid UTF-8 sequence at p (at most n bytes), or 0.
+std::size_t Utf8Length(const unsigned char* p, std::size_t n) {
+  std::size_t len = 0;
+  if (p[0] >= 0xC2 && p[0] <= 0xDF) len = 2;
+  else if (p[0] >= 0xE0 && p[0] <= 0xEF) len = 3;
+  else if (p[0] >= 0xF0 && p[0] <= 0xF4) len = 4;
+  if (len == 0 || len > n) return 0;
+  for (std::size_t i = 1; i < len; ++i)
+    if ((p[i] & 0xC0) != 0x80) return 0;
+  return len;
+}
+void AppendEscaped(std::string& out, const char* data, std::size_t n) {
+  const auto* p = reinterpret_cast<const unsigned char*>(data);
+  char buf[8];
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      case '\0': out += "\\0"; break;
+      default:
+        if (c >= 0x20 && c < 0x7F) {
+          out += static_cast<char>(c);
+        } else if (std::size_t len = c >= 0x80 ? Utf8Length(p + i, n - i) : 0) {
+          out.append(data + i, len);  // valid UTF-8: as it is
+          i += len;
+          continue;
+        } else {
+          std::snprintf(buf, sizeof buf, "\\x%02X", c);
+          out += buf;
+        }
+    }
+    ++i;
+  }
+}
+}  // namespace
+
+std::string PrintString(const char* data, std::size_t n) {
+  // Quoted; NUL, control characters and bytes that are not UTF-8 escaped,
+  // the same in every reporter. A long text keeps its head and its tail
+  // and says how much of the middle is left out.
+  constexpr std::size_t kLong = 512, kHead = 200, kTail = 100;
+  std::string s = "\"";
+  if (n <= kLong) {
+    AppendEscaped(s, data, n);
+    return s + "\"";
+  }
+  AppendEscaped(s, data, kHead);
+  s += "\"...\"";
+  AppendEscaped(s, data + n - kTail, kTail);
+  return s + "\" (" + std::to_string(n) + " bytes, " + std::to_string(n - kHead - kTail) +
+         " in the middle left out)";
+}
+
+std::string PrintFloatBits(const void* p, std::size_t n) {
+  // Most significant byte first (x86 is little-endian), as the value reads.
+  const auto* b = static_cast<const unsigned char*>(p);
+  std::string s = "0x";
+  char buf[4];
+  for (std::size_t i = n; i-- > 0;) {
+    std::snprintf(buf, sizeof buf, "%02x", b[i]);
+    s += buf;
+  }
+  return s;
+}
+
 std::string PrintCString(const char* s) {
   if (!s) return "NULL";
-  return "\"" + std::string(s) + "\"";
+  return PrintString(s, std::strlen(s));
+}
+
+std::string FirstDifference(const char* a, std::size_t na, const char* b, std::size_t nb) {
+  std::size_t i = 0;
+  while (i < na && i < nb && a[i] == b[i]) ++i;
+  const std::size_t from = i > 20 ? i - 20 : 0;
+  auto window = [&](const char* p, std::size_t n) {
+    if (from >= n) return std::string("(end)");
+    return PrintString(p + from, std::min<std::size_t>(n - from, 60));
+  };
+  return "first difference at byte " + std::to_string(i) + ": " + window(a, na) + " vs " +
+         window(b, nb) + " from byte " + std::to_string(from);
 }
 
 std::string PrintPointer(const void* p) {
