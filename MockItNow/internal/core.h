@@ -2,7 +2,7 @@
 // the per-thread state the thunk's dispatcher reads.
 //
 // Everything here is independent of any mocked signature so that it is
-// compiled once, into the library (MockItNow/Session.cpp); the typed pieces
+// compiled once, into the library (MockItNow/src/); the typed pieces
 // (typed.h) derive from ExpectationBase and only add what needs the types.
 // Users must not use this header directly.
 #ifndef MOCKITNOW_INTERNAL_CORE_H_
