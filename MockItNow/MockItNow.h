@@ -73,6 +73,22 @@
                                        __LINE__)                                \
       .Register(::MockItNow::Overload<signature>(&fn), #fn, __FILE__, __LINE__)
 
+// REGISTER_SYMBOL(int(const char*), "parse_header"): a function with internal
+// linkage (`static`, an anonymous namespace, a member of a class defined in a
+// .cpp) found by name in the symbol tables of the loaded modules, then the
+// same as REGISTER. "parser.cpp:parse_header" picks one translation unit when
+// several have a function of that name; the name is matched demangled and
+// without parameters ("ns::parse" also finds "ns::(anonymous
+// namespace)::parse"), or with them ("parse(int)"). Where the code under test
+// has debug information, the signature given is checked against it.
+//   auto parse = REGISTER_SYMBOL(int(const char*), "parser.cpp:parse_header");
+//   parse.DefaultReturn(-1);                     // a Registered handle
+//   RECORD { EXPECT_RETURN(parse.Function()("v1"), 2); }
+#define MOCKITNOW_REGISTER_SYMBOL(signature, symbol)                            \
+  ::MockItNow::internal::CurrentMocker("REGISTER_SYMBOL(" #symbol ")", __FILE__, \
+                                       __LINE__)                                \
+      .RegisterSymbol<signature>(symbol, __FILE__, __LINE__)
+
 // REGISTER_VIRTUAL(store, FileStore::Save): the implementation `store` uses.
 #define MOCKITNOW_REGISTER_VIRTUAL(object, fn)                                  \
   ::MockItNow::internal::CurrentMocker("REGISTER_VIRTUAL(" #fn ")", __FILE__,   \
@@ -170,6 +186,7 @@ CallHandle LastCall(const char* file, int line);
 #define REGISTER(fn) MOCKITNOW_REGISTER(fn)
 #define REGISTER_OVERLOAD(signature, fn) MOCKITNOW_REGISTER_OVERLOAD(signature, fn)
 #define REGISTER_VIRTUAL(object, fn) MOCKITNOW_REGISTER_VIRTUAL(object, fn)
+#define REGISTER_SYMBOL(signature, symbol) MOCKITNOW_REGISTER_SYMBOL(signature, symbol)
 #define RECORD MOCKITNOW_RECORD
 #define REPLAY MOCKITNOW_REPLAY
 #define EXPECT_RETURN(call, ...) MOCKITNOW_EXPECT_RETURN(call, __VA_ARGS__)

@@ -254,6 +254,17 @@ class Registered {
   // Calls made to the function while registered (RECORD calls excluded).
   unsigned CallCount() const { return reg_->calls; }
   const std::string& Name() const { return reg_->name; }
+  // The registered function itself (free and static functions): what a test
+  // calls in RECORD, or hands to EXPECT_CALL and SPY, when it cannot name
+  // the function, as with REGISTER_SYMBOL's internal-linkage functions.
+  //
+  //   auto parse = REGISTER_SYMBOL(int(const char*), "parse_header");
+  //   RECORD { EXPECT_RETURN(parse.Function()("v1"), 2); }
+  //   auto spy = SPY(*parse.Function());
+  template <class G = F, class = std::enable_if_t<std::is_pointer_v<G>>>
+  G Function() const {
+    return reinterpret_cast<G>(const_cast<void*>(reg_->fn));
+  }
 
  private:
   E& Default() {
@@ -311,6 +322,15 @@ struct HandlesOf<F, true> {
 };
 }  // namespace internal
 
+namespace internal {
+// REGISTER_SYMBOL's lookup (MockItNow/src/symbol.cpp): the entry of the one
+// function of the loaded modules' symbol tables that `spec` names, checked
+// against the debug information's signature where there is one; `*name` is
+// its demangled name without parameters. Throws UsageError otherwise.
+const void* FindSymbol(const char* spec, const SignatureInfo& sig, const char* file,
+                       int line, std::string* name);
+}  // namespace internal
+
 class Mocker {
  public:
   // The defaults record where the Mocker was created, for messages.
@@ -333,6 +353,32 @@ class Mocker {
       std::string error;
       const void* code = internal::CodeAddress(fn, nullptr, &error);
       return Registered<F>(RegisterCode<F>(code, name, file, line, error, false));
+    }
+  }
+
+  // Registers a function by its name in the symbol tables of the loaded
+  // modules: one with internal linkage (`static`, an anonymous namespace)
+  // that no test can name. `Sig` is its type, as in REGISTER_OVERLOAD;
+  // `symbol` is "name" or "file.cpp:name" (README: REGISTER_SYMBOL).
+  //
+  //   auto parse = mocker.RegisterSymbol<int(const char*)>("parser.cpp:parse_header");
+  //   parse.DefaultReturn(0);
+  template <class Sig>
+  typename internal::HandlesOf<Sig*>::Registered RegisterSymbol(
+      const char* symbol, const char* file = __builtin_FILE(),
+      int line = __builtin_LINE()) {
+    static_assert(std::is_function_v<Sig> && !std::is_same_v<std::add_pointer_t<Sig>, Sig>,
+                  "MockItNow: REGISTER_SYMBOL takes the type of a free or static "
+                  "function, e.g. int(const char*): a member function's symbol "
+                  "needs its object, register it with REGISTER or REGISTER_OVERLOAD");
+    if constexpr (!internal::FnTraits<Sig*>::kSupported) {
+      return {};
+    } else {
+      const internal::SignatureInfo sig = internal::MakeSignatureInfo<Sig*>();
+      std::string name;
+      const void* code = internal::FindSymbol(symbol, sig, file, line, &name);
+      return Registered<Sig*>(
+          s_->RegisterChecked(code, name.c_str(), sig, file, line, "", false));
     }
   }
 

@@ -153,6 +153,54 @@ struct InlinedCopies {
 // information (each module is read once per process).
 void FindInlinedCopies(const void* entry, InlinedCopies* out);
 
+// REGISTER_SYMBOL (MockItNow/src/symbol.cpp) looks a function up by name.
+// Implemented by platform/<object format>: every defined function symbol of
+// the symbol tables (ELF .symtab, which also has the local symbols) of every
+// loaded module, without gcc's clones and local aliases (`F.part.0`,
+// `F.localalias`).
+struct FunctionSymbol {
+  const void* entry = nullptr;
+  std::string symbol;  // mangled (a C function: its name)
+  std::string file;    // the source file of its translation unit (ELF: the
+                       // STT_FILE its local symbol follows); "" if unknown
+  std::string module;  // the loaded object's path
+  bool local = false;  // internal linkage
+};
+std::vector<FunctionSymbol> ListFunctionSymbols();
+
+// A parameter or return type as the debug information describes it.
+struct DebugType {
+  enum Kind { kVoid, kInteger, kFloat, kPointer, kReference, kClass, kOther };
+  Kind kind = kVoid;
+  std::size_t size = 0;  // bytes (0: unknown)
+  std::string name;      // "char const*", as the demangler writes types
+};
+struct DebugFunction {
+  bool found = false;  // false: no debug information describes the function
+  std::string why;     // ... and why
+  std::string file;    // its source file's path, from the debug information
+  DebugType ret;
+  std::vector<DebugType> params;  // `this` not included (static functions only)
+  bool variadic = false;
+  // The optimiser changed how it is called (clang: DW_CC_nocall, after
+  // removing or promoting parameters of an internal function).
+  bool call_changed = false;
+  // The first parameter that the debug information places in a register at
+  // the entry (-1: none, or unknown). On i386, where every standard
+  // convention but regparm/fastcall passes them on the stack, this is the
+  // compiler's own convention for a function only its file calls (gcc:
+  // regparm(3), clang: fastcc) at -O1 and above.
+  int first_register_param = -1;
+};
+// Implemented by platform/<object format>: the function whose out-of-line
+// code starts at `entry`, from the debug information of its module.
+void DescribeFunction(const void* entry, DebugFunction* out);
+// Implemented by platform/<object format>: functions named `name` (the
+// unqualified DW_AT_name) that the compiler inlined into callers and kept no
+// out-of-line copy of, in any loaded module: "name (file), inlined into
+// Caller(int)", one entry per function.
+std::vector<std::string> FindInlinedOnly(const std::string& name);
+
 // Implemented by platform/<object format>: true if `p` lies in an
 // executable segment of a loaded module. Registration checks it before it
 // reads a byte there: a data address or a bad cast is refused, not decoded.

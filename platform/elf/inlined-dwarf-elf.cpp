@@ -45,6 +45,7 @@ struct Site {
 struct Function {
   Dwarf_Off key;                   // its abstract DIE (or its own, if it has none)
   std::string_view linkage;        // external functions only: matched across units
+  Dwarf_Off die;                   // the out-of-line definition itself
 };
 
 struct ModuleIndex {
@@ -113,7 +114,7 @@ void Walk(Dwarf_Die* parent, Dwarf_Off caller, ModuleIndex* index) {
         Dwarf_Addr pc;
         if (EntryOf(&c, &pc)) {
           Dwarf_Die origin = Origin(c);
-          Function fn{dwarf_dieoffset(&origin), {}};
+          Function fn{dwarf_dieoffset(&origin), {}, dwarf_dieoffset(&c)};
           if (IsExternal(&c)) fn.linkage = LinkageName(&c);
           index->entries.emplace(pc, fn);
         }
@@ -237,7 +238,211 @@ InlinedCopy Describe(const ModuleIndex& index, const Site& site) {
   return copy;
 }
 
+std::string BaseName(const char* path) {
+  if (!path) return "";
+  const char* slash = std::strrchr(path, '/');
+  return slash ? slash + 1 : path;
+}
+
+// The source file a function was declared in, else its unit's name.
+std::string SourceFile(Dwarf_Die* die) {
+  if (const char* decl = dwarf_decl_file(die)) return decl;
+  Dwarf_Die cu;
+  const char* unit = dwarf_diecu(die, &cu, nullptr, nullptr) ? dwarf_diename(&cu) : nullptr;
+  return unit ? unit : "";
+}
+
+// A type as the demangler would write it ("char const*"), and its kind and
+// size with typedefs and cv-qualifiers looked through.
+std::string TypeName(Dwarf_Die* type, int depth);
+std::string InnerName(Dwarf_Die* type, int depth) {
+  Dwarf_Attribute a;
+  Dwarf_Die inner;
+  if (!dwarf_attr_integrate(type, DW_AT_type, &a) || !dwarf_formref_die(&a, &inner))
+    return "void";
+  return TypeName(&inner, depth + 1);
+}
+std::string TypeName(Dwarf_Die* type, int depth) {
+  if (depth > 16) return "?";
+  switch (dwarf_tag(type)) {
+    case DW_TAG_const_type: return InnerName(type, depth) + " const";
+    case DW_TAG_volatile_type: return InnerName(type, depth) + " volatile";
+    case DW_TAG_restrict_type: return InnerName(type, depth);
+    case DW_TAG_pointer_type: return InnerName(type, depth) + "*";
+    case DW_TAG_reference_type: return InnerName(type, depth) + "&";
+    case DW_TAG_rvalue_reference_type: return InnerName(type, depth) + "&&";
+    default: {
+      const char* name = dwarf_diename(type);
+      return name ? name : "?";
+    }
+  }
+}
+
+DebugType DescribeType(Dwarf_Die* owner) {
+  DebugType t;
+  Dwarf_Attribute a;
+  Dwarf_Die type;
+  if (!dwarf_attr_integrate(owner, DW_AT_type, &a) || !dwarf_formref_die(&a, &type))
+    return t;  // no type: void
+  t.name = TypeName(&type, 0);
+  uint8_t address_size = sizeof(void*);
+  Dwarf_Die cu;
+  dwarf_diecu(&type, &cu, &address_size, nullptr);
+  for (int hops = 0; hops < 16; ++hops) {
+    switch (dwarf_tag(&type)) {
+      case DW_TAG_typedef:
+      case DW_TAG_const_type:
+      case DW_TAG_volatile_type:
+      case DW_TAG_restrict_type:
+      case DW_TAG_atomic_type: {
+        Dwarf_Die inner;
+        if (!dwarf_attr_integrate(&type, DW_AT_type, &a) || !dwarf_formref_die(&a, &inner)) {
+          t.kind = DebugType::kVoid;  // `const void`, only behind a pointer
+          return t;
+        }
+        type = inner;
+        continue;
+      }
+      case DW_TAG_pointer_type:
+      case DW_TAG_ptr_to_member_type:
+        t.kind = DebugType::kPointer;
+        break;
+      case DW_TAG_reference_type:
+      case DW_TAG_rvalue_reference_type:
+        t.kind = DebugType::kReference;
+        t.size = address_size;
+        return t;
+      case DW_TAG_base_type: {
+        Dwarf_Word encoding = 0;
+        t.kind = dwarf_attr(&type, DW_AT_encoding, &a) && dwarf_formudata(&a, &encoding) == 0 &&
+                         (encoding == DW_ATE_float || encoding == DW_ATE_complex_float)
+                     ? DebugType::kFloat
+                     : DebugType::kInteger;
+        break;
+      }
+      case DW_TAG_enumeration_type:
+        t.kind = DebugType::kInteger;
+        break;
+      case DW_TAG_structure_type:
+      case DW_TAG_class_type:
+      case DW_TAG_union_type:
+        t.kind = DebugType::kClass;
+        break;
+      default:
+        t.kind = DebugType::kOther;
+        break;
+    }
+    break;
+  }
+  const int size = dwarf_bytesize(&type);
+  t.size = size > 0 ? static_cast<std::size_t>(size)
+                    : (t.kind == DebugType::kPointer ? address_size : 0);
+  return t;
+}
+
+// The module of `entry` and its index (under g_mutex), or null with `why`.
+ModuleIndex* ModuleOf(const void* entry, std::string* module, std::string* why) {
+  Dl_info dl;
+  struct link_map* home = nullptr;
+  if (!dladdr1(entry, &dl, reinterpret_cast<void**>(&home), RTLD_DL_LINKMAP) || !home) {
+    *why = "no loaded module contains it";
+    return nullptr;
+  }
+  *module = (home->l_name && *home->l_name) ? home->l_name : "the executable";
+  return IndexOf(home);
+}
+
 }  // namespace
+
+void DescribeFunction(const void* entry, DebugFunction* out) {
+  *out = DebugFunction();
+  std::lock_guard<std::mutex> lock(g_mutex);
+  std::string module;
+  ModuleIndex* index = ModuleOf(entry, &module, &out->why);
+  if (!index) return;
+  if (!index->dwarf) {
+    out->why = module + " has no debug information";
+    return;
+  }
+  auto fn = index->entries.find(reinterpret_cast<Dwarf_Addr>(entry) - index->bias);
+  Dwarf_Die die;
+  if (fn == index->entries.end() || !dwarf_offdie(index->dwarf, fn->second.die, &die)) {
+    out->why = "its translation unit in " + module + " has no debug information";
+    return;
+  }
+  out->found = true;
+  out->file = SourceFile(&die);
+  out->ret = DescribeType(&die);
+  Dwarf_Attribute a;
+  Dwarf_Word cc = 0;
+  out->call_changed = dwarf_attr_integrate(&die, DW_AT_calling_convention, &a) &&
+                      dwarf_formudata(&a, &cc) == 0 && cc == DW_CC_nocall;
+  // The parameters: the definition's, else (nothing there, as with a
+  // member defined out of its class by some compilers) its declaration's;
+  // each parameter's type is found through its abstract origin.
+  Dwarf_Die holders[2] = {die, Origin(die)};
+  Dwarf_Die spec;
+  if (dwarf_attr(&holders[1], DW_AT_specification, &a) && dwarf_formref_die(&a, &spec))
+    holders[1] = spec;
+  for (Dwarf_Die& holder : holders) {
+    Dwarf_Die c;
+    out->params.clear();
+    out->variadic = false;
+    out->first_register_param = -1;
+    if (dwarf_child(&holder, &c) == 0) {
+      do {
+        if (dwarf_tag(&c) == DW_TAG_unspecified_parameters) out->variadic = true;
+        if (dwarf_tag(&c) != DW_TAG_formal_parameter) continue;
+        bool artificial = false;
+        if (dwarf_attr_integrate(&c, DW_AT_artificial, &a)) dwarf_formflag(&a, &artificial);
+        if (artificial) continue;
+        // Where the parameter is when the function starts (only the
+        // definition itself has locations): DW_OP_reg* is a register.
+        Dwarf_Op* ops = nullptr;
+        std::size_t nops = 0;
+        if (out->first_register_param < 0 && dwarf_attr(&c, DW_AT_location, &a) &&
+            dwarf_getlocation_addr(&a, fn->first, &ops, &nops, 1) == 1 && nops > 0 &&
+            ((ops[0].atom >= DW_OP_reg0 && ops[0].atom <= DW_OP_reg31) ||
+             ops[0].atom == DW_OP_regx))
+          out->first_register_param = static_cast<int>(out->params.size());
+        out->params.push_back(DescribeType(&c));
+      } while (dwarf_siblingof(&c, &c) == 0);
+    }
+    if (!out->params.empty() || out->variadic) break;
+  }
+}
+
+std::vector<std::string> FindInlinedOnly(const std::string& name) {
+  std::vector<std::string> out;
+  std::lock_guard<std::mutex> lock(g_mutex);
+  Dl_info dl;
+  struct link_map* first = nullptr;
+  if (!dladdr1(reinterpret_cast<const void*>(&FindInlinedOnly), &dl,
+               reinterpret_cast<void**>(&first), RTLD_DL_LINKMAP) || !first)
+    return out;
+  while (first->l_prev) first = first->l_prev;
+  for (struct link_map* lm = first; lm; lm = lm->l_next) {
+    if (lm != first && (!lm->l_name || lm->l_name[0] != '/')) continue;  // the vdso
+    ModuleIndex* index = IndexOf(lm);
+    if (!index->dwarf) continue;
+    std::set<Dwarf_Off> out_of_line, reported;
+    for (const auto& entry : index->entries) out_of_line.insert(entry.second.key);
+    for (const auto& [key, site] : index->by_key) {
+      Dwarf_Die origin;
+      if (out_of_line.count(key) || reported.count(key) ||
+          !dwarf_offdie(index->dwarf, key, &origin))
+        continue;
+      const char* own = dwarf_diename(&origin);
+      if (!own || name != own) continue;
+      reported.insert(key);
+      InlinedCopy copy = Describe(*index, index->sites[site]);
+      out.push_back(std::string(own) + " (" + BaseName(SourceFile(&origin).c_str()) + "), inlined into " +
+                    copy.caller + (copy.file.empty() ? "" : " at " + copy.file + ":" +
+                                                                std::to_string(copy.line)));
+    }
+  }
+  return out;
+}
 
 void FindInlinedCopies(const void* entry, InlinedCopies* out) {
   *out = InlinedCopies();

@@ -1,5 +1,6 @@
 // ELF symbol tables of the loaded program and libraries: which function
-// symbol starts at an address, and which compiler clones of it exist.
+// symbol starts at an address, which compiler clones of it exist, and every
+// function symbol with its translation unit's file (REGISTER_SYMBOL).
 //
 // gcc copies a function under a suffixed local name: `F.constprop.N` (IPA-CP
 // specialised for constant arguments, -O3 / -fipa-cp-clone), `F.part.N` (the
@@ -35,11 +36,16 @@ namespace {
 struct Sym {
   std::uintptr_t address;  // run-time address
   std::string name;        // mangled, with gcc's clone suffixes
+  int file = -1;           // local symbols: index in ObjectSymbols::files
+  bool local = false;
 };
 
 // The function symbols of one loaded object, sorted by address.
 struct ObjectSymbols {
   std::vector<Sym> syms;
+  // The STT_FILE names: a local symbol follows the STT_FILE of its
+  // translation unit, which names it without debug information.
+  std::vector<std::string> files;
   // Clone symbols by the name they were cloned from ("F" for "F.part.0").
   std::unordered_map<std::string, std::vector<const Sym*>> clones;
 };
@@ -81,13 +87,20 @@ void ReadSymtab(const char* path, std::uintptr_t bias, ObjectSymbols* out) {
       const auto* sym = reinterpret_cast<const ElfW(Sym)*>(base + sh[i].sh_offset);
       const std::size_t n = sh[i].sh_size / sizeof(ElfW(Sym));
       const char* names = reinterpret_cast<const char*>(base + strs.sh_offset);
+      int file = -1;
       for (std::size_t k = 0; k < n; ++k) {
-        if ((sym[k].st_info & 0xf) != STT_FUNC || sym[k].st_shndx == SHN_UNDEF ||
-            sym[k].st_name >= strs.sh_size)
-          continue;
+        if (sym[k].st_name >= strs.sh_size) continue;
         const char* name = names + sym[k].st_name;
-        out->syms.push_back({reloc + sym[k].st_value,
-                             std::string(name, strnlen(name, strs.sh_size - sym[k].st_name))});
+        std::string text(name, strnlen(name, strs.sh_size - sym[k].st_name));
+        if ((sym[k].st_info & 0xf) == STT_FILE) {
+          file = static_cast<int>(out->files.size());
+          out->files.push_back(std::move(text));
+          continue;
+        }
+        if ((sym[k].st_info & 0xf) != STT_FUNC || sym[k].st_shndx == SHN_UNDEF) continue;
+        const bool local = (sym[k].st_info >> 4) == STB_LOCAL;
+        // Globals come after every local and belong to no STT_FILE.
+        out->syms.push_back({reloc + sym[k].st_value, std::move(text), local ? file : -1, local});
       }
     }
   }
@@ -110,16 +123,8 @@ std::map<CacheKey, std::unique_ptr<ObjectSymbols>>& Cache() {
   return *cache;
 }
 
-// The symbols of the object that contains `address` (read on first use).
-const ObjectSymbols* SymbolsAt(const void* address) {
-  Dl_info dl;
-  struct link_map* lm = nullptr;
-  if (!dladdr1(address, &dl, reinterpret_cast<void**>(&lm), RTLD_DL_LINKMAP) || !lm)
-    return nullptr;
-  // The main program has an empty l_name (its dli_fname is argv[0], which
-  // may be relative or gone): the kernel's link is always right.
-  const std::string path = (lm->l_name && *lm->l_name) ? lm->l_name : "/proc/self/exe";
-  const auto bias = static_cast<std::uintptr_t>(lm->l_addr);
+// The symbols of the object at `path` loaded with `bias` (read on first use).
+const ObjectSymbols* SymbolsOf(const std::string& path, std::uintptr_t bias) {
   std::lock_guard<std::mutex> lock(g_mutex);
   auto& slot = Cache()[{bias, path}];
   if (!slot) {
@@ -129,7 +134,57 @@ const ObjectSymbols* SymbolsAt(const void* address) {
   return slot.get();
 }
 
+// The symbols of the object that contains `address` (read on first use).
+const ObjectSymbols* SymbolsAt(const void* address) {
+  Dl_info dl;
+  struct link_map* lm = nullptr;
+  if (!dladdr1(address, &dl, reinterpret_cast<void**>(&lm), RTLD_DL_LINKMAP) || !lm)
+    return nullptr;
+  // The main program has an empty l_name (its dli_fname is argv[0], which
+  // may be relative or gone): the kernel's link is always right.
+  const std::string path = (lm->l_name && *lm->l_name) ? lm->l_name : "/proc/self/exe";
+  return SymbolsOf(path, static_cast<std::uintptr_t>(lm->l_addr));
+}
+
+int AddModule(struct dl_phdr_info* info, std::size_t, void* arg) {
+  auto* modules = static_cast<std::vector<std::pair<std::string, std::uintptr_t>>*>(arg);
+  // The main program has an empty name; the vdso has one that is no path.
+  const char* name = info->dlpi_name;
+  if (!name || !*name) {
+    if (modules->empty()) modules->push_back({"/proc/self/exe", info->dlpi_addr});
+  } else if (name[0] == '/') {
+    modules->push_back({name, info->dlpi_addr});
+  }
+  return 0;
+}
+
 }  // namespace
+
+std::vector<FunctionSymbol> ListFunctionSymbols() {
+  std::vector<std::pair<std::string, std::uintptr_t>> modules;
+  dl_iterate_phdr(&AddModule, &modules);
+  std::vector<FunctionSymbol> out;
+  // Messages name the program by its file, not by the kernel's link to it.
+  char link[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", link, sizeof link - 1);
+  const std::string exe = n > 0 ? std::string(link, static_cast<std::size_t>(n)) : "the executable";
+  for (const auto& [path, bias] : modules) {
+    const ObjectSymbols* obj = SymbolsOf(path, bias);
+    for (const Sym& s : obj->syms) {
+      // Clones and gcc's local aliases (`F.localalias`) are not names a
+      // test means; F itself is listed.
+      if (s.name.empty() || s.name.find('.') != std::string::npos) continue;
+      FunctionSymbol f;
+      f.entry = reinterpret_cast<const void*>(s.address);
+      f.symbol = s.name;
+      if (s.file >= 0) f.file = obj->files[static_cast<std::size_t>(s.file)];
+      f.module = path == "/proc/self/exe" ? exe : path;
+      f.local = s.local;
+      out.push_back(std::move(f));
+    }
+  }
+  return out;
+}
 
 bool LookupCodeSymbol(const void* fn, CodeSymbol* out) {
   const ObjectSymbols* obj = SymbolsAt(fn);
