@@ -13,6 +13,30 @@ function(mockitnow_test_instrument target)
   endif()
 endfunction()
 
+# Issue 16: REGISTER_SYMBOL, internal-linkage functions by name. On every
+# leg, the instrument-functions ones too (hence before the return below).
+# The code under test: two files with a static parse_header, a C file, a
+# file built KEEP_INLINING at -O2 whose helper is inlined everywhere, and
+# one built without the hook.
+add_library(mockitnow_cut_register_symbol STATIC
+  cut/register_symbol_a.cpp cut/register_symbol_b.cpp cut/register_symbol_c.c)
+target_include_directories(mockitnow_cut_register_symbol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_test_instrument(mockitnow_cut_register_symbol)
+add_library(mockitnow_cut_register_symbol_inlined STATIC cut/register_symbol_inlined.cpp)
+target_include_directories(mockitnow_cut_register_symbol_inlined PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_test_instrument(mockitnow_cut_register_symbol_inlined KEEP_INLINING)
+target_compile_options(mockitnow_cut_register_symbol_inlined PRIVATE -O2)
+add_library(mockitnow_cut_register_symbol_plain STATIC cut/register_symbol_plain.cpp)
+target_include_directories(mockitnow_cut_register_symbol_plain PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_add_gtest(test_register_symbol SOURCES test_register_symbol.cpp
+  LIBS mockitnow_cut_register_symbol mockitnow_cut_register_symbol_inlined
+       mockitnow_cut_register_symbol_plain)
+target_compile_definitions(test_register_symbol PRIVATE
+  MOCKITNOW_TEST_HAS_LIBDW=$<BOOL:${MOCKITNOW_HAS_LIBDW}>
+  MOCKITNOW_TEST_CYG=$<STREQUAL:${MOCKITNOW_BACKEND},instrument-functions>)
+
 # The backend comparison suite (both backends); with instrument-functions it
 # is the only one.
 add_subdirectory(cyg)
