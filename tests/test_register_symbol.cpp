@@ -230,7 +230,7 @@ TEST(RegisterSymbolMessages, InlinedEverywhere_SaysThereIsNoOutOfLineCopy) {
                        "the compiler inlined it into every caller and kept no out-of-line "
                        "copy, so there is no function to mock (no call reaches a hook):\n"
                        "  tiny_step (register_symbol_inlined.cpp), inlined into "
-                       "SymInlined::Api(int) at register_symbol_inlined.cpp:8\n"
+                       "SymInlined::Api(int) at register_symbol_inlined.cpp:12\n"
                        "Keep it out of line: mockitnow_instrument's default inlining policy "
                        "(without KEEP_INLINING), or mark it MOCKITNOW_MOCKABLE");
   } else {
