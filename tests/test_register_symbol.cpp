@@ -107,7 +107,8 @@ TEST(RegisterSymbol, AGlobalSymbolsFileComesFromTheDebugInformation) {
 
 TEST(RegisterSymbol, AStaticFunctionOfACFile) {
   MockItNow::Mocker mocker;
-  auto scale = REGISTER_SYMBOL(int(int), "register_symbol_c.c:c_scale");
+  // The prefixed name, which MOCKITNOW_NO_SHORT_NAMES leaves.
+  auto scale = MOCKITNOW_REGISTER_SYMBOL(int(int), "register_symbol_c.c:c_scale");
   scale.DefaultReturn(-1);
   EXPECT_EQ(sym_c_scaled(3), -1);
   EXPECT_EQ(scale.Name(), "c_scale(int)");
@@ -163,7 +164,8 @@ TEST(RegisterSymbol, RegisteringTheSameSymbolTwiceIsReportedLikeRegister) {
 }
 
 // i386 at -O1 and above: a static function whose address never escapes gets
-// the compiler's own register convention; elsewhere it is an ordinary one.
+// the compiler's own register convention; elsewhere it is an ordinary one,
+// and so it is with -finstrument-functions, whose hook call takes the address.
 TEST(RegisterSymbol, AStaticFunctionWithARegisterConventionIsRefusedOnI386) {
   MockItNow::Mocker mocker;
 #if defined(__OPTIMIZE__)
@@ -171,7 +173,7 @@ TEST(RegisterSymbol, AStaticFunctionWithARegisterConventionIsRefusedOnI386) {
 #else
   constexpr bool kOptimised = false;
 #endif
-  if (sizeof(void*) == 4 && kOptimised) {
+  if (sizeof(void*) == 4 && kOptimised && !MOCKITNOW_TEST_CYG) {
     ASSERT_TRUE(MOCKITNOW_TEST_HAS_LIBDW) << "the refusal needs the debug information";
     std::string msg = UsageMessage([] { REGISTER_SYMBOL(int(int, int), "regs_add"); });
     EXPECT_TRUE(Contains(msg, "regs_add(int, int) in " + kA +
@@ -225,7 +227,12 @@ TEST(RegisterSymbolMessages, InlinedEverywhere_SaysThereIsNoOutOfLineCopy) {
   const int line = __LINE__ + 1;
   std::string msg = Refusal([] { REGISTER_SYMBOL(int(int), "tiny_step"); });
   const std::string head = "MockItNow: cannot register symbol \"tiny_step\" at FILE:" + L(line) + ": ";
-  if (MOCKITNOW_TEST_HAS_LIBDW) {
+  if (MOCKITNOW_TEST_CYG) {
+    // -finstrument-functions: each inlined copy passes the function's
+    // address to the hook, so the compiler keeps an out-of-line copy, which
+    // registers (with the inlined-copy warning).
+    EXPECT_EQ(msg, "<no UsageError>");
+  } else if (MOCKITNOW_TEST_HAS_LIBDW) {
     EXPECT_EQ(msg, head +
                        "the compiler inlined it into every caller and kept no out-of-line "
                        "copy, so there is no function to mock (no call reaches a hook):\n"
@@ -246,7 +253,10 @@ TEST(RegisterSymbolMessages, NotInstrumented_IsRegistersOwnError) {
   const std::string head = "MockItNow: cannot mock plain_twice(int) (registered at FILE:" +
                            L(line) + "): ";
   EXPECT_EQ(msg.substr(0, head.size()), head) << msg;
-  EXPECT_TRUE(Contains(msg, "has no hook call")) << msg;
+  // REGISTER's reason for this backend.
+  EXPECT_TRUE(Contains(msg, MOCKITNOW_TEST_CYG ? "does not call __cyg_profile_func_enter"
+                                               : "has no hook call"))
+      << msg;
   EXPECT_EQ(SymPlain::Api(4), 9);
 }
 

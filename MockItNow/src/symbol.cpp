@@ -285,7 +285,11 @@ const void* FindSymbol(const char* spec_text, const SignatureInfo& sig, const ch
   for (const FunctionSymbol& sym : symbols) {
     if (sym.symbol != want_name && sym.symbol.find(ident) == std::string::npos) continue;
     Candidate c = make(sym);
-    const std::string form = WithoutAnonymous(NoSpaces(with_params ? c.demangled : c.base));
+    // With parameters: the name and its parameters, never a template's return type.
+    const std::size_t params = ParamsStart(c.demangled);
+    const std::string form = WithoutAnonymous(NoSpaces(
+        with_params && params != std::string::npos ? c.base + c.demangled.substr(params)
+                                                   : c.base));
     if (c.sym.symbol != want_name && !NameMatches(wanted, form)) continue;
     auto at = seen.find(c.sym.entry);
     if (at == seen.end()) {
