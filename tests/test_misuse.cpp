@@ -310,18 +310,40 @@ TEST(Misuse, ReferenceReturnWithoutAValueThrowsAClearError) {
   REPLAY {}
 }
 
+// No value can be made up for a reference: the real function runs and the
+// failure says so. Nothing is thrown, so the same call from a destructor
+// (below) does not end the program.
 TEST(Misuse, UnexpectedCallOfAReferenceReturningFunction) {
   CollectFailures c;
   {
     MockItNow::Mocker mocker;
     REGISTER(Basics::Name);
     RECORD {}
-    REPLAY {
-      EXPECT_THROW(Basics::Name(), MockItNow::UnexpectedCallError);
-    }
+    REPLAY { EXPECT_EQ(Basics::Name(), "real name"); }
   }
   EXPECT_TRUE(c.Has(Kind::kUnexpectedCall)) << c.All();
   EXPECT_TRUE(Contains(c.All(), "no return value is set for Basics::Name()")) << c.All();
+  EXPECT_TRUE(Contains(c.All(), "the real function ran instead")) << c.All();
+}
+
+namespace {
+struct NamesOnDestruction {
+  std::string* seen;
+  ~NamesOnDestruction() { *seen = Basics::Name(); }  // noexcept, as every destructor
+};
+}  // namespace
+
+TEST(Misuse, UnexpectedCallInADestructorDoesNotEndTheProgram) {
+  CollectFailures c;
+  std::string seen;
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Name);
+    RECORD {}
+    REPLAY { NamesOnDestruction{&seen}; }
+  }
+  EXPECT_EQ(seen, "real name");
+  EXPECT_TRUE(Contains(c.All(), "the real function ran instead")) << c.All();
 }
 
 TEST(Misuse, ReferenceReturnIsReturnedAsRecorded) {

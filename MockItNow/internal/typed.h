@@ -844,19 +844,31 @@ class TypedExpectation : public ExpectationBase {
                       args);
   }
 
-  // What a call returns when nothing says what to return.
-  static R Nothing(Registration* reg) {
+  // What a call returns when nothing says what to return. Where no value
+  // can be made up (a reference, a type without a default constructor), the
+  // real function runs, and the failure says so: throwing instead would end
+  // the program when the call is made from a destructor or a noexcept
+  // function. Only a backend that cannot read the arguments (`args` null)
+  // has nothing to call the real function with, and throws.
+  static R Nothing(Registration* reg, ArgsRef* args = nullptr) {
     if constexpr (std::is_void_v<R>) {
       (void)reg;
+      (void)args;
       return;
     } else if constexpr (!std::is_reference_v<R> && std::is_default_constructible_v<R>) {
       (void)reg;
+      (void)args;
       return R{};
     } else {
       std::string msg = "MockItNow: no return value is set for " + reg->name +
                         ", which returns " + DeclaredTypeName<R>() +
                         " (a reference or a type without a default constructor): "
                         "use EXPECT_RETURN(call, value) or Return(value)";
+      if (args) {
+        reg->session->ReportUsage(msg + "; the real function ran instead",
+                                  reg->loc.file.c_str(), reg->loc.line);
+        return CallThrough(reg, *args);
+      }
       reg->session->ReportUsage(msg, reg->loc.file.c_str(), reg->loc.line);
       throw UnexpectedCallError(msg);
     }
@@ -1148,7 +1160,7 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
     }
     ++reg->calls;
     ExpectationBase* chosen = s->Select(reg, &args, &E::PrintArgs);
-    if (!chosen) return E::Nothing(reg);
+    if (!chosen) return E::Nothing(reg, &args);
     return static_cast<E*>(chosen)->Perform(args);
   }
 
