@@ -55,6 +55,17 @@ struct ConvFn;
 template <CallConv C, class Core, class R, class... P>
 struct ConvEntry;
 
+// The thunk jumps to Call with the stack the mocked function was called
+// with, and gcc may call a function that binds locally (same file, no
+// policy flags: KEEP_INLINING) on a stack it knows that function does not
+// need aligned. Call realigns, so that the mock's code may use aligned SSE
+// stores whatever its caller assumed.
+#if defined(__i386__) || defined(__x86_64__)
+#define MOCKITNOW_ENTRY_ALIGN_ __attribute__((force_align_arg_pointer))
+#else
+#define MOCKITNOW_ENTRY_ALIGN_
+#endif
+
 #define MOCKITNOW_CALLCONV_DEFS_(NAME, ATTR)                                 \
   template <class R, class... P>                                             \
   struct ConvFn<CallConv::NAME, R, P...> {                                   \
@@ -62,7 +73,9 @@ struct ConvEntry;
   };                                                                         \
   template <class Core, class R, class... P>                                 \
   struct ConvEntry<CallConv::NAME, Core, R, P...> {                          \
-    static R ATTR Call(P... p) { return Core::Handle(Core::TakeCurrent(), p...); } \
+    static R ATTR MOCKITNOW_ENTRY_ALIGN_ Call(P... p) {                      \
+      return Core::Handle(Core::TakeCurrent(), p...);                        \
+    }                                                                        \
   };
 MOCKITNOW_CALLCONV_DEFS_(kDefault, )
 MOCKITNOW_FOR_EACH_CALLCONV_(MOCKITNOW_CALLCONV_DEFS_)
