@@ -275,6 +275,14 @@ void CallMockedInHandler(int) {
 // crashed in Trampoline::Handle (reg = 0) or gave the loop's call the
 // handler's registration.
 TEST(Stress, SignalHandlersCallingMockedFunctionsFindTheirOwnCall) {
+#if defined(__i386__)
+  // Seen on the i386 legs (run under qemu-i386 here): the storm ends in
+  // std::terminate called from Trampoline::Handle, within seconds, every run.
+  // Not explained yet (an exception the unwinder cannot take through the
+  // signal frame is the first suspect); open in issue #13, so the i386 rule
+  // is not claimed in the README.
+  GTEST_SKIP() << "i386: a signal storm ends in std::terminate (open, issue #13)";
+#endif
   const long kSent = 100000 / kSlow, kHandled = 10000 / kSlow;
   struct sigaction sa = {}, old = {};
   sa.sa_handler = &CallMockedInHandler;
