@@ -301,9 +301,18 @@ TEST(Stress, SignalHandlersCallingMockedFunctionsFindTheirOwnCall) {
     const pthread_t target = pthread_self();
     std::thread sender([&] {
       // Signals pending twice are delivered once: send 10^5 and go on until
-      // 10^4 have been handled (bounded in time; the counts are checked).
+      // 10^4 have been handled, half of them by a mocked call (bounded in
+      // time; the counts are checked). How many land inside MockItNow's own
+      // code, and so run the real function, depends on the machine's load
+      // (under ASan on a busy machine, over half once): the test asks for a
+      // count of mocked handler calls, not a ratio.
       const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-      while ((sent < kSent || g_signals.load(std::memory_order_acquire) < kHandled) &&
+      auto mocked = [] {
+        return g_signals.load(std::memory_order_acquire) -
+               g_signal_real.load(std::memory_order_relaxed);
+      };
+      while ((sent < kSent || g_signals.load(std::memory_order_acquire) < kHandled ||
+              mocked() < kHandled / 2) &&
              std::chrono::steady_clock::now() < until) {
         pthread_kill(target, SIGUSR1);
         ++sent;
@@ -320,7 +329,9 @@ TEST(Stress, SignalHandlersCallingMockedFunctionsFindTheirOwnCall) {
   EXPECT_GE(sent, kSent);
   EXPECT_GE(g_signals.load(), kHandled) << "of " << sent << " sent";
   EXPECT_EQ(g_signal_wrong.load(), 0);
-  EXPECT_LT(g_signal_real.load(), g_signals.load() / 2) << "most handlers' calls are mocked";
+  EXPECT_GE(g_signals.load() - g_signal_real.load(), kHandled / 2)
+      << "handlers' calls that were mocked (" << g_signal_real.load() << " of "
+      << g_signals.load() << " landed in MockItNow's own code and ran the real function)";
   EXPECT_EQ(wrong, 0) << "of " << calls << " calls";
   EXPECT_EQ(Stress::Work(5), kReal5);
 }
