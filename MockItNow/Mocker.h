@@ -207,6 +207,12 @@ class TypedCallHandle : public CallHandle {
     if constexpr (!std::is_void_v<R>) internal::CheckReturnable<R, V>();
     if constexpr (!std::is_void_v<R> && internal::Returnable<R, V>()) {
       if (!e_) return *this;
+      if (!internal::KeepsValue<internal::Decay<R>>(value)) {
+        e_->ReportUsage("EXPECT_RETURN: " +
+                        internal::LossText<internal::Decay<R>>(
+                            value, "the return type of " + e_->reg()->name));
+        return *this;
+      }
       if (e_->ReturnType() != typeid(TypeTag<R>)) {
         // Only copyable values fit in std::any; arrays (string literals) decay;
         // an incomplete type (an opaque handle) is neither.

@@ -1,4 +1,5 @@
 // Misuse gets a clear error, never a crash or a silently wrong mock.
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
@@ -340,7 +341,7 @@ TEST(Misuse, UnexpectedCallInADestructorDoesNotEndTheProgram) {
     MockItNow::Mocker mocker;
     REGISTER(Basics::Name);
     RECORD {}
-    REPLAY { NamesOnDestruction{&seen}; }
+    REPLAY { NamesOnDestruction on_exit{&seen}; }
   }
   EXPECT_EQ(seen, "real name");
   EXPECT_TRUE(Contains(c.All(), "the real function ran instead")) << c.All();
@@ -384,4 +385,107 @@ TEST(Misuse, NullFunctionPointer) {
   int (*none)(int) = nullptr;
   std::string msg = UsageMessage([&] { mocker.Register(none, "none"); });
   EXPECT_TRUE(Contains(msg, "the function address is null")) << msg;
+}
+
+// A value that the function's type cannot hold unchanged is refused, with both
+// types, the value and what it would have become: never silently narrowed.
+TEST(Misuse, LossyValueInExpectReturnIsRefused) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  RECORD { EXPECT_RETURN(Basics::Twice(2), 5000000000LL); }
+  EXPECT_TRUE(Contains(c.All(), "EXPECT_RETURN: the value 5000000000 (long long) would "
+                                "become 705032704 as int, the return type of "
+                                "Basics::Twice(int)"))
+      << c.All();
+  EXPECT_TRUE(c.Has(Kind::kUsage));
+  REPLAY { Basics::Twice(2); }
+}
+
+TEST(Misuse, LossyValueInReturnIsRefused) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  RECORD {
+    Basics::Twice(2);
+    MOCKITNOW_LAST_CALL().Return(2.5);
+  }
+  EXPECT_TRUE(Contains(c.All(), "Return(): the value 2.5 (double) would become 2 as int, "
+                                "the return type of Basics::Twice(int)"))
+      << c.All();
+  REPLAY { Basics::Twice(2); }
+}
+
+TEST(Misuse, LossyValueInDefaultReturnIsRefused) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice).DefaultReturn(-1.5);
+  EXPECT_TRUE(Contains(c.All(), "Return(): the value -1.5 (double) would become -1 as int"))
+      << c.All();
+}
+
+TEST(Misuse, LossyValueInSetOutIsRefused) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::ReadSize);
+  int w = 0, h = 0;
+  RECORD { EXPECT_RETURN(Basics::ReadSize("a.png", &w, &h), true).SetOut(1, 2.5); }
+  EXPECT_TRUE(Contains(c.All(), "SetOut(1): the value 2.5 (double) would become 2 as int, "
+                                "what argument 1 of Basics::ReadSize"))
+      << c.All();
+  REPLAY { Basics::ReadSize("a.png", &w, &h); }
+}
+
+// Values that keep their value are taken as they always were.
+TEST(Misuse, LosslessValuesOfAnotherTypeAreTaken) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::Twice);
+  REGISTER(Basics::ReadSize);
+  int w = 0, h = 0;
+  RECORD {
+    EXPECT_RETURN(Basics::Twice(1), 6LL);
+    EXPECT_RETURN(Basics::Twice(2), 'A');
+    Basics::Twice(3);
+    MOCKITNOW_LAST_CALL().Return(8.0);
+    EXPECT_RETURN(Basics::ReadSize("a.png", &w, &h), 1).SetOut(1, 640u).SetOut(2, 480.0);
+  }
+  REPLAY {
+    EXPECT_EQ(Basics::Twice(1), 6);
+    EXPECT_EQ(Basics::Twice(2), 65);
+    EXPECT_EQ(Basics::Twice(3), 8);
+    EXPECT_TRUE(Basics::ReadSize("a.png", &w, &h));
+  }
+  EXPECT_EQ(w, 640);
+  EXPECT_EQ(h, 480);
+  EXPECT_TRUE(c.All().empty()) << c.All();
+}
+
+// The rule itself, at its edges.
+TEST(Misuse, KeepsValueJudgesEveryArithmeticPair) {
+  using MockItNow::internal::KeepsValue;
+  EXPECT_FALSE(KeepsValue<unsigned>(-1));
+  EXPECT_TRUE(KeepsValue<unsigned>(0));
+  EXPECT_FALSE(KeepsValue<int>(4294967296LL));
+  EXPECT_FALSE(KeepsValue<long long>(18446744073709551615ULL));
+  EXPECT_TRUE(KeepsValue<unsigned char>(255));
+  EXPECT_FALSE(KeepsValue<unsigned char>(256));
+  EXPECT_FALSE(KeepsValue<bool>(2));
+  EXPECT_TRUE(KeepsValue<bool>(1));
+  EXPECT_TRUE(KeepsValue<int>(true));
+  EXPECT_TRUE(KeepsValue<int>(2.0));
+  EXPECT_FALSE(KeepsValue<int>(2.5));
+  EXPECT_FALSE(KeepsValue<int>(std::nan("")));
+  EXPECT_FALSE(KeepsValue<long long>(9.3e18));
+  EXPECT_TRUE(KeepsValue<long long>(-9223372036854775808.0));
+  EXPECT_FALSE(KeepsValue<unsigned long long>(18446744073709551616.0));
+  EXPECT_FALSE(KeepsValue<unsigned>(-0.5));
+  EXPECT_TRUE(KeepsValue<float>(0.1));  // rounding between floating types is no loss
+  EXPECT_FALSE(KeepsValue<float>(1e300));
+  EXPECT_TRUE(KeepsValue<float>(std::nan("")));
+  EXPECT_TRUE(KeepsValue<float>(-HUGE_VAL));
+  EXPECT_TRUE(KeepsValue<double>(3.0L));
+  EXPECT_FALSE(KeepsValue<double>(9007199254740993LL));
+  EXPECT_TRUE(KeepsValue<double>(9007199254740992LL));
+  EXPECT_FALSE(KeepsValue<float>(9223372036854775807LL));
 }

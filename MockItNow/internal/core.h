@@ -139,6 +139,8 @@ class ExpectationBase {
   const SourceLoc& loc() const { return loc_; }
   void set_loc(SourceLoc loc) { loc_ = std::move(loc); }
   std::string Where() const;  // "file:line" plus "call N of the RECORD block"
+  // A usage error about this expectation, reported at its source line.
+  void ReportUsage(const std::string& message);
 
   unsigned min = 1, max = 1, count = 0;
   bool recorded = false;   // from a RECORD block (ordered by default)

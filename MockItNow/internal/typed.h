@@ -461,14 +461,77 @@ using OutPointee = std::conditional_t<kOutPointer<T>,
                                       std::remove_pointer_t<Decay<T>>,
                                       std::remove_reference_t<T>>;
 
-// Tries to read an arithmetic value of any common type out of `a` as T.
+// Whether the arithmetic value v keeps its value as a T, so that a value given
+// to EXPECT_RETURN, Return or SetOut is never silently changed (5000000000LL
+// into an int, 2.9 into an int, -1 into an unsigned). Rounding between
+// floating types is not a loss (0.1 into a float); overflowing to infinity is.
+// Non-arithmetic types are not judged here (their constructors decide).
+template <class T, class V>
+bool KeepsValue(const V& v) {
+  if constexpr (!std::is_arithmetic_v<T> || !std::is_arithmetic_v<V> ||
+                std::is_same_v<T, V> || std::is_same_v<V, bool>) {
+    (void)v;
+    return true;
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return v == V(0) || v == V(1);
+  } else if constexpr (std::is_floating_point_v<T> && std::is_floating_point_v<V>) {
+    // (Converting a value beyond T's range is undefined: compare instead.)
+    return !(std::fabs(v) > static_cast<V>(std::numeric_limits<T>::max())) ||
+           std::isinf(v) || sizeof(T) >= sizeof(V);
+  } else if constexpr (std::is_floating_point_v<V>) {  // floating into integer
+    // [lowest, 2^digits) is exact in V: the range check needs no conversion of T.
+    return std::trunc(v) == v && v >= static_cast<V>(std::numeric_limits<T>::lowest()) &&
+           v < std::ldexp(V(1), std::numeric_limits<T>::digits);
+  } else if constexpr (std::is_floating_point_v<T>) {  // integer into floating
+    const T t = static_cast<T>(v);
+    return t >= static_cast<T>(std::numeric_limits<V>::lowest()) &&
+           t < std::ldexp(T(1), std::numeric_limits<V>::digits) && static_cast<V>(t) == v;
+  } else {  // integer into integer
+    const T t = static_cast<T>(v);
+    return static_cast<V>(t) == v && (v < V(0)) == (t < T(0));
+  }
+}
+
+// The sentence a lossy value gets: "the value 2.9 (double) would become 2 as
+// int"; `target` says what has that type.
+template <class T, class V>
+std::string LossText(const V& v, const std::string& target) {
+  if constexpr (!std::is_arithmetic_v<T> || !std::is_arithmetic_v<V>) {
+    (void)v;
+    (void)target;
+    return std::string();  // not judged: KeepsValue is true for such pairs
+  } else {
+    bool defined = true;  // a floating value beyond T's range has no defined conversion
+    if constexpr (std::is_floating_point_v<V> && std::is_floating_point_v<T>)
+      defined = !(std::fabs(v) > static_cast<V>(std::numeric_limits<T>::max()));
+    else if constexpr (std::is_floating_point_v<V>)
+      defined = v > static_cast<V>(std::numeric_limits<T>::lowest()) - V(1) &&
+                v < std::ldexp(V(1), std::numeric_limits<T>::digits);
+    return "the value " + PrintValue(v) + " (" + TypeName<V>() + ") " +
+           (defined ? "would become " + PrintValue(static_cast<T>(v)) + " as "
+                    : std::string("does not fit in ")) +
+           TypeName<T>() + ", " + target +
+           ": give a value of that type (a cast says the change is meant)";
+  }
+}
+
+// Tries to read an arithmetic value of any common type out of `a` as T. A
+// value that T cannot hold unchanged is refused with `*loss` set (the caller
+// reports it, naming what receives it as `target`).
 template <class T>
-bool AnyToArithmetic(const std::any& a, T* out) {
+bool AnyToArithmetic(const std::any& a, T* out, std::string* loss = nullptr,
+                     const std::string& target = std::string()) {
   if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
-#define MOCKITNOW_TRY_(U)                           \
-  if (auto* p = std::any_cast<U>(&a)) {             \
-    *out = static_cast<T>(*p);                      \
-    return true;                                    \
+#define MOCKITNOW_TRY_(U)                                            \
+  if (auto* p = std::any_cast<U>(&a)) {                              \
+    if constexpr (std::is_arithmetic_v<T>) {                         \
+      if (loss && !KeepsValue<T>(*p)) {                              \
+        *loss = LossText<T>(*p, target);                             \
+        return false;                                                \
+      }                                                              \
+    }                                                                \
+    *out = static_cast<T>(*p);                                       \
+    return true;                                                     \
   }
     MOCKITNOW_TRY_(int)
     MOCKITNOW_TRY_(unsigned)
@@ -517,6 +580,10 @@ class TypedExpectation : public ExpectationBase {
     static_assert(!std::is_void_v<R>, "MockItNow: Return() on a void function");
     if constexpr (!std::is_void_v<R>) {
       CheckReturnable<R, V>();
+      if (!KeepsValue<Decay<R>>(v)) {
+        Usage("Return(): " + LossText<Decay<R>>(v, "the return type of " + reg_->name));
+        return *this;
+      }
       if constexpr (Returnable<R, V>()) ret_.Set(std::forward<V>(v));
       action_ = ActionKind::kReturn;
     }
@@ -693,8 +760,15 @@ class TypedExpectation : public ExpectationBase {
           }
           V converted{};
           if constexpr (std::is_default_constructible_v<V>) {
-            if (AnyToArithmetic<V>(value, &converted)) {
+            std::string loss;
+            if (AnyToArithmetic<V>(value, &converted, &loss,
+                                   "what argument " + std::to_string(index) + " of " +
+                                       reg_->name + " receives")) {
               AddOut<I>(converted);
+              return;
+            }
+            if (!loss.empty()) {
+              Usage("SetOut(" + std::to_string(index) + "): " + loss);
               return;
             }
           }
@@ -730,8 +804,14 @@ class TypedExpectation : public ExpectationBase {
         }
         if constexpr (std::is_default_constructible_v<S>) {
           S converted{};
-          if (AnyToArithmetic<S>(value, &converted)) {
+          std::string loss;
+          if (AnyToArithmetic<S>(value, &converted, &loss,
+                                 "the return type of " + reg_->name)) {
             SetReturnCopy(converted);
+            return;
+          }
+          if (!loss.empty()) {
+            Usage("Return(): " + loss);
             return;
           }
         }
@@ -891,9 +971,7 @@ class TypedExpectation : public ExpectationBase {
   }
 
  private:
-  void Usage(const std::string& msg) {
-    reg_->session->ReportUsage("MockItNow: " + msg, loc_.file.c_str(), loc_.line);
-  }
+  void Usage(const std::string& msg) { ReportUsage(msg); }
   bool CheckIndex(std::size_t index, const char* what) {
     if (index < kArity) return true;
     Usage(std::string(what) + "(" + std::to_string(index) + "): " + reg_->name +

@@ -28,6 +28,10 @@ std::string ExpectationBase::Where() const {
   return s;
 }
 
+void ExpectationBase::ReportUsage(const std::string& message) {
+  reg_->session->ReportUsage("MockItNow: " + message, loc_.file.c_str(), loc_.line);
+}
+
 void Session::AddRecorded(std::unique_ptr<ExpectationBase> e) {
   e->recorded = true;
   e->in_order = true;
