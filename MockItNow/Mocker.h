@@ -624,6 +624,10 @@ class OutArg {
                   "receive a T*: Out(handle)");
     if constexpr (IsComplete<U>::value) {
       Session& s = RequireSession("MockItNow::Out()", __FILE__, __LINE__);
+      if (!KeepsValue<std::remove_cv_t<U>>(value_))
+        s.ReportUsage("MockItNow: MockItNow::Out(): " +
+                          LossText<std::remove_cv_t<U>>(value_, "what the parameter receives"),
+                      s.phase_loc.file.c_str(), s.phase_loc.line);
       auto slot = std::make_unique<OutSlot<U>>(U(value_));
       U* p = slot->get();
       s.AddOutSlot(std::move(slot));

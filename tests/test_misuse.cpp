@@ -436,6 +436,32 @@ TEST(Misuse, LossyValueInSetOutIsRefused) {
   REPLAY { Basics::ReadSize("a.png", &w, &h); }
 }
 
+TEST(Misuse, LossyValueInSetArgIsRefused) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::ReadSize);
+  MOCKITNOW_EXPECT_CALL(Basics::ReadSize).SetArg<1>(2.5).Return(true);
+  EXPECT_TRUE(Contains(c.All(), "SetArg<1>: the value 2.5 (double) would become 2 as int, "
+                                "what argument 1 of Basics::ReadSize"))
+      << c.All();
+  int w = 0, h = 0;
+  Basics::ReadSize("a.png", &w, &h);
+}
+
+TEST(Misuse, LossyValueInOutIsRefused) {
+  CollectFailures c;
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::ReadSize);
+  int h = 0;
+  RECORD { EXPECT_RETURN(Basics::ReadSize("a.png", MockItNow::Out(-2.5), &h), true); }
+  EXPECT_TRUE(Contains(c.All(), "MockItNow::Out(): the value -2.5 (double) would become -2 "
+                                "as int, what the parameter receives"))
+      << c.All();
+  EXPECT_TRUE(c.Has(Kind::kUsage));
+  int w = 0;
+  REPLAY { Basics::ReadSize("a.png", &w, &h); }
+}
+
 // Values that keep their value are taken as they always were.
 TEST(Misuse, LosslessValuesOfAnotherTypeAreTaken) {
   CollectFailures c;

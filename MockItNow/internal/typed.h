@@ -645,6 +645,15 @@ class TypedExpectation : public ExpectationBase {
   // Writes `v` through out-parameter I (a pointer or non-const reference).
   template <std::size_t I, class V>
   TypedExpectation& SetArg(V v) {
+    if constexpr (kOutPointer<Param<I>> || kOutReference<Param<I>>) {
+      using U = std::remove_cv_t<OutPointee<Param<I>>>;
+      if (!KeepsValue<U>(v)) {
+        Usage("SetArg<" + std::to_string(I) + ">: " +
+              LossText<U>(v, "what argument " + std::to_string(I) + " of " + reg_->name +
+                                 " receives"));
+        return *this;
+      }
+    }
     AddOut<I>(std::move(v));
     return *this;
   }
