@@ -8,9 +8,16 @@
 #include <atomic>
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <csignal>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/time.h>
+#if defined(__i386__)
+#include <asm/ldt.h>  // user_desc
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 #include <memory>
 #include <thread>
 #include <vector>
@@ -266,55 +273,92 @@ void CallMockedInHandler(int) {
     g_signal_wrong.fetch_add(1, std::memory_order_relaxed);
   g_signals.fetch_add(1, std::memory_order_release);
 }
+
+
+#if defined(__i386__)
+// qemu-i386, which runs the i386 legs here, keeps one descriptor table for
+// all threads: the last thread started owns the TLS entry, and a return from
+// a signal handler reloads %gs from it, so the interrupted thread wakes up with
+// another thread's TLS (pthread_self() changes; a join of the sender then
+// fails with EDEADLK). No real kernel does that. On i386 the storm therefore
+// comes from an interval timer, with no second thread, after this thread's
+// own entry is written back (earlier tests in the same process may have
+// started threads); on a real kernel that rewrite changes nothing.
+void ReloadOwnTlsDescriptor() {
+  unsigned short gs;
+  std::uintptr_t tcb;
+  asm volatile("movw %%gs, %0" : "=r"(gs));
+  asm volatile("movl %%gs:0, %0" : "=r"(tcb));  // the TCB's pointer to itself
+  user_desc d = {};
+  d.entry_number = gs >> 3;
+  d.base_addr = static_cast<unsigned>(tcb);
+  d.limit = 0xfffff;
+  d.seg_32bit = 1;
+  d.limit_in_pages = 1;
+  d.useable = 1;
+  ASSERT_EQ(syscall(SYS_set_thread_area, &d), 0);
+}
+constexpr int kStormSignal = SIGALRM;
+#else
+constexpr int kStormSignal = SIGUSR1;
+#endif
 }  // namespace
 
-// A signal storm: 10^5 signals sent on x86-64 (10^4 or more delivered) to a thread that calls a
-// mocked function in a loop, each handler calling another mocked function.
+// A signal storm: 10^5 signals sent (10^4 or more delivered; on i386 2.5 x 10^4
+// delivered, from a timer) to a thread that calls a mocked function in a
+// loop, each handler calling another mocked function.
 // A handler can land between the hook's dispatcher and the trampoline it
 // jumps to; before the hand-off became a stack (core.h, PushHandoff) that
 // crashed in Trampoline::Handle (reg = 0) or gave the loop's call the
 // handler's registration.
 TEST(Stress, SignalHandlersCallingMockedFunctionsFindTheirOwnCall) {
-#if defined(__i386__)
-  // Seen on the i386 legs (run under qemu-i386 here): the storm ends in
-  // std::terminate called from Trampoline::Handle, within seconds, every run.
-  // Not explained yet (an exception the unwinder cannot take through the
-  // signal frame is the first suspect); open in issue #13, so the i386 rule
-  // is not claimed in the README.
-  GTEST_SKIP() << "i386: a signal storm ends in std::terminate (open, issue #13)";
-#endif
   const long kSent = 100000 / kSlow, kHandled = 10000 / kSlow;
   struct sigaction sa = {}, old = {};
   sa.sa_handler = &CallMockedInHandler;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
-  ASSERT_EQ(sigaction(SIGUSR1, &sa, &old), 0);
+  ASSERT_EQ(sigaction(kStormSignal, &sa, &old), 0);
   g_signals = 0;
   g_signal_real = 0;
   g_signal_wrong = 0;
   long wrong = 0, calls = 0, sent = 0;
+  // Until: 10^5 sent (x86-64), 10^4 handled, half of them by a mocked call.
+  // How many land inside MockItNow's own code, and so run the real function,
+  // depends on the machine's load (under ASan on a busy machine, over half
+  // once): the test asks for a count of mocked handler calls, not a ratio.
+  auto mocked = [] {
+    return g_signals.load(std::memory_order_acquire) -
+           g_signal_real.load(std::memory_order_relaxed);
+  };
+  auto enough = [&] {
+    return g_signals.load(std::memory_order_acquire) >= kHandled && mocked() >= kHandled / 2;
+  };
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   {
     MockItNow::Mocker mocker;
     REGISTER(Stress::Work).DefaultReturn(-1);
     REGISTER(*Stress::kMany[0]).DefaultReturn(-2);
+#if defined(__i386__)
+    ReloadOwnTlsDescriptor();
+    itimerval every = {{0, 20}, {0, 20}};  // 20 us: as fast as the timer fires
+    ASSERT_EQ(setitimer(ITIMER_REAL, &every, nullptr), 0);
+    // Every signal is counted where it is handled: 10^5 / kSlow of them.
+    while ((!enough() || g_signals.load() < kSent) && std::chrono::steady_clock::now() < until) {
+      for (int i = 0; i < 1000; ++i) {
+        if (Stress::Work(5) != -1) ++wrong;
+        ++calls;
+      }
+    }
+    itimerval off = {};
+    setitimer(ITIMER_REAL, &off, nullptr);
+    sent = g_signals.load();  // a timer has no sender: what was handled was sent
+#else
     std::atomic<bool> done{false};
     const pthread_t target = pthread_self();
     std::thread sender([&] {
-      // Signals pending twice are delivered once: send 10^5 and go on until
-      // 10^4 have been handled, half of them by a mocked call (bounded in
-      // time; the counts are checked). How many land inside MockItNow's own
-      // code, and so run the real function, depends on the machine's load
-      // (under ASan on a busy machine, over half once): the test asks for a
-      // count of mocked handler calls, not a ratio.
-      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-      auto mocked = [] {
-        return g_signals.load(std::memory_order_acquire) -
-               g_signal_real.load(std::memory_order_relaxed);
-      };
-      while ((sent < kSent || g_signals.load(std::memory_order_acquire) < kHandled ||
-              mocked() < kHandled / 2) &&
-             std::chrono::steady_clock::now() < until) {
-        pthread_kill(target, SIGUSR1);
+      // Signals pending twice are delivered once: hence sent and handled.
+      while ((sent < kSent || !enough()) && std::chrono::steady_clock::now() < until) {
+        pthread_kill(target, kStormSignal);
         ++sent;
       }
       done = true;
@@ -324,8 +368,9 @@ TEST(Stress, SignalHandlersCallingMockedFunctionsFindTheirOwnCall) {
       ++calls;
     }
     sender.join();
+#endif
   }
-  sigaction(SIGUSR1, &old, nullptr);
+  sigaction(kStormSignal, &old, nullptr);
   EXPECT_GE(sent, kSent);
   EXPECT_GE(g_signals.load(), kHandled) << "of " << sent << " sent";
   EXPECT_EQ(g_signal_wrong.load(), 0);
