@@ -15,6 +15,8 @@ option(MOCKITNOW_REQUIRE_LIBDW "Fail to configure without a libdw for the target
        ${MOCKITNOW_BUILD_TESTS})
 option(MOCKITNOW_PATCHABLE_TESTS
   "Instrument the tests' code under test with mockitnow_instrument(PATCHABLE)" OFF)
+option(MOCKITNOW_FUZZ
+  "Build the libFuzzer target over matching and printing and run it in ctest (Clang)" OFF)
 
 if(NOT CMAKE_CXX_STANDARD)
   set(CMAKE_CXX_STANDARD 17)

@@ -242,6 +242,25 @@ foreach(t test_plugin test_plugin_hidden)
     MOCKITNOW_PLUGIN_PATH="$<TARGET_FILE:mockitnow_cut_plugin>")
 endforeach()
 
+# Issue 13: a libFuzzer target over matching, conversions and message
+# printing (tests/fuzz), run for a bounded 60 s on the ASan leg, where
+# MOCKITNOW_FUZZ is on. A compiler without libFuzzer fails the configure.
+if(MOCKITNOW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MOCKITNOW_FUZZ=ON needs Clang's libFuzzer; "
+                        "the compiler is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_library(mockitnow_cut_fuzz STATIC fuzz/fuzz_cut.cpp)
+  mockitnow_test_instrument(mockitnow_cut_fuzz)
+  add_executable(fuzz_match_print fuzz/fuzz_match_print.cpp)
+  target_link_libraries(fuzz_match_print PRIVATE mockitnow_cut_fuzz MockItNow::MockItNow)
+  target_compile_options(fuzz_match_print PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_match_print PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz.match_and_print
+    COMMAND fuzz_match_print -max_total_time=60 -max_len=8192 -print_final_stats=1)
+  set_tests_properties(fuzz.match_and_print PROPERTIES LABELS fuzz TIMEOUT 300)
+endif()
+
 # Without a harness a failure goes to stderr and the process exits non-zero.
 add_executable(no_harness no_harness.cpp)
 target_link_libraries(no_harness PRIVATE mockitnow_cut MockItNow::MockItNow)

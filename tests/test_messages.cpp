@@ -2,6 +2,7 @@
 //
 // File names are replaced by FILE and line numbers are taken from __LINE__,
 // so the expected text below is exactly what a user reads.
+#include <cstring>
 #include <string>
 
 #include "cut/basics.h"
@@ -225,6 +226,21 @@ TEST(Messages, NulAndControlCharactersAreEscaped) {
   EXPECT_TRUE(Contains(Msg(c, 0), "  Mismatch: argument 0 is \"a\\0c\\n\\\"\\x01\\xFF\", "
                                   "expected \"a\\0b\""))
       << Msg(c, 0);
+}
+
+// Found by tests/fuzz: a UTF-16 surrogate encoded as UTF-8 (ED A1 A1) was
+// passed through as if it were text. Well-formed UTF-8 stays as it is; an
+// overlong form, a surrogate or a code point past U+10FFFF is escaped.
+TEST(Messages, IllFormedUtf8IsEscapedWellFormedIsKept) {
+  using MockItNow::internal::PrintString;
+  auto print = [](const char* s) { return PrintString(s, std::strlen(s)); };
+  EXPECT_EQ(print("\xC3\xA9t\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x99\x82"),
+            "\"\xC3\xA9t\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x99\x82\"");  // été € 🙂
+  EXPECT_EQ(print("\xED\xA1\xA1"), "\"\\xED\\xA1\\xA1\"");       // surrogate U+D861
+  EXPECT_EQ(print("\xE0\x80\xAF"), "\"\\xE0\\x80\\xAF\"");       // overlong '/'
+  EXPECT_EQ(print("\xF0\x82\x82\xAC"), "\"\\xF0\\x82\\x82\\xAC\"");  // overlong
+  EXPECT_EQ(print("\xF4\x90\x80\x80"), "\"\\xF4\\x90\\x80\\x80\"");  // past U+10FFFF
+  EXPECT_EQ(print("\xC0\xAF"), "\"\\xC0\\xAF\"");
 }
 
 TEST(Messages, LongTextIsElidedAndWhereItDiffersIsShown) {

@@ -93,6 +93,12 @@ std::size_t Utf8Length(const unsigned char* p, std::size_t n) {
   if (len == 0 || len > n) return 0;
   for (std::size_t i = 1; i < len; ++i)
     if ((p[i] & 0xC0) != 0x80) return 0;
+  // Well-formed only (Unicode table 3-7): no overlong forms (E0 80..9F,
+  // F0 80..8F), no UTF-16 surrogates (ED A0..BF), nothing past U+10FFFF
+  // (F4 90..); a terminal would show those as garbage or not at all.
+  if ((p[0] == 0xE0 && p[1] < 0xA0) || (p[0] == 0xED && p[1] > 0x9F) ||
+      (p[0] == 0xF0 && p[1] < 0x90) || (p[0] == 0xF4 && p[1] > 0x8F))
+    return 0;
   return len;
 }
 void AppendEscaped(std::string& out, const char* data, std::size_t n) {
