@@ -712,11 +712,6 @@ class ThatSlot : public OutSlotBase {
   bool foreign_;
 };
 
-template <class X>
-struct IsPredicateArg : std::false_type {};
-template <class F>
-struct IsPredicateArg<PredicateArg<F>> : std::true_type {};
-
 template <class M>
 class ThatArg {
  public:
@@ -736,36 +731,20 @@ class ThatArg {
                   "default-constructible; match other arguments with "
                   "MOCKITNOW_EXPECT_CALL(...).With(...)");
     if constexpr (IsComplete<U>::value && std::is_default_constructible_v<U>) {
-      typename ThatSlot<U>::Fn fn;
-      std::string description;
-      bool foreign = false;
-      if constexpr (std::is_same_v<M, AnyArg>) {
-        fn = [](const U&, std::string*) { return true; };
-        description = "_";
-      } else if constexpr (IsPredicateArg<M>::value) {
-        auto p = m_.fn;
-        fn = [p](const U& v, std::string*) { return static_cast<bool>(p(v)); };
-        description = m_.description;
-      } else if constexpr (ForeignMatcher<M, U>::value) {
-        fn = ForeignMatcher<M, U>::Bind(m_, &description);
-        foreign = true;
-      } else {
-        static_assert(std::is_invocable_r_v<bool, const M&, const U&>,
-                      "MockItNow::That() takes MockItNow::Any, MockItNow::Matches(fn), "
-                      "a predicate on the argument's type, or a Google Mock matcher "
-                      "(include <MockItNow/gmock.h>)");
-        M p = m_;
-        fn = [p](const U& v, std::string*) { return static_cast<bool>(p(v)); };
-        description = "<predicate>";
-      }
+      static_assert(kBindable<M, U>,
+                    "MockItNow::That() takes MockItNow::Any, MockItNow::Matches(fn), "
+                    "a predicate on the argument's type, or a Google Mock matcher "
+                    "(include <MockItNow/gmock.h>)");
+      BoundMatcher<U> b;
+      if constexpr (kBindable<M, U>) b = BindMatcher<U>(m_);
       Session& s = RequireSession("MockItNow::That()", __FILE__, __LINE__);
       if (s.phase != Phase::kRecord)
         throw UsageError(
             "MockItNow: MockItNow::That() outside RECORD: it stands for an argument "
             "of a recorded call; outside RECORD match arguments with "
             "MOCKITNOW_EXPECT_CALL(...).With(...)");
-      auto slot = std::make_unique<ThatSlot<U>>(std::move(fn), std::move(description),
-                                                foreign);
+      auto slot = std::make_unique<ThatSlot<U>>(std::move(b.fn), std::move(b.description),
+                                                b.foreign);
       U* p = slot->get();
       s.AddOutSlot(std::move(slot));
       return p;

@@ -172,8 +172,6 @@ struct Printer {
     } else if constexpr (std::is_same_v<T, std::string> ||
                          std::is_same_v<T, std::string_view>) {
       return PrintString(v.data(), v.size());
-    } else if constexpr (std::is_class_v<T> && ForeignPrinter<T>::value) {
-      return ForeignPrinter<T>::Print(v);
     } else if constexpr (std::is_enum_v<T> && !HasOstream<T>::value) {
       return std::to_string(
           static_cast<long long>(static_cast<std::underlying_type_t<T>>(v)));
@@ -204,36 +202,35 @@ struct Printer {
 template <class T, class D>
 struct Printer<std::unique_ptr<T, D>> {
   static std::string Print(const std::unique_ptr<T, D>& p) {
-    if constexpr (ForeignPrinter<std::unique_ptr<T, D>>::value)
-      return ForeignPrinter<std::unique_ptr<T, D>>::Print(p);
-    else
-      return PrintSmart(p);
+    return PrintSmart(p);
   }
 };
 
 template <class T>
 struct Printer<std::shared_ptr<T>> {
   static std::string Print(const std::shared_ptr<T>& p) {
-    if constexpr (ForeignPrinter<std::shared_ptr<T>>::value)
-      return ForeignPrinter<std::shared_ptr<T>>::Print(p);
-    else
-      return PrintSmart(p);
+    return PrintSmart(p);
   }
 };
 
 template <class T>
 struct Printer<std::optional<T>> {
   static std::string Print(const std::optional<T>& o) {
-    if constexpr (ForeignPrinter<std::optional<T>>::value)
-      return ForeignPrinter<std::optional<T>>::Print(o);
-    else
-      return o ? "(" + PrintValue(*o) + ")" : "(nullopt)";
+    return o ? "(" + PrintValue(*o) + ")" : "(nullopt)";
   }
 };
 
+// Every value prints through here: a class type another library prints
+// (ForeignPrinter) goes there, whatever Printer specialisation would have
+// taken it; strings keep MockItNow's form (escaped, elided).
 template <class T>
 std::string PrintValue(const T& v) {
-  return Printer<std::remove_cv_t<T>>::Print(v);
+  using U = std::remove_cv_t<T>;
+  if constexpr (std::is_class_v<U> && !std::is_same_v<U, std::string> &&
+                !std::is_same_v<U, std::string_view> && ForeignPrinter<U>::value)
+    return ForeignPrinter<U>::Print(v);
+  else
+    return Printer<U>::Print(v);
 }
 
 }  // namespace internal

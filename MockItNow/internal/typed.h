@@ -184,19 +184,69 @@ template <class M>
 struct IsForeignTyped<M, std::void_t<typename ForeignTypedMatcher<M>::type>>
     : std::true_type {};
 
+template <class X>
+struct IsPredicateArg : std::false_type {};
+template <class F>
+struct IsPredicateArg<PredicateArg<F>> : std::true_type {};
+
+// A matcher bound to an argument of type D: what every place that takes one
+// (With, MatchArg on either handle, MockItNow::That) turns it into, so the
+// kinds of matcher are told apart here only. `foreign`: another library's
+// matcher, which describes itself ("is > 3") and may explain a mismatch.
+template <class D>
+struct BoundMatcher {
+  std::function<bool(const D&, std::string*)> fn;
+  std::string description;
+  bool foreign = false;
+};
+
+// Whether BindMatcher<D> takes an M: MockItNow::Any, MockItNow::Matches(fn),
+// a foreign matcher for D (MockItNow/gmock.h), or a predicate on a const D&.
+template <class M, class D>
+constexpr bool kBindable = std::is_same_v<M, AnyArg> || IsPredicateArg<M>::value ||
+                           ForeignMatcher<M, D>::value ||
+                           std::is_invocable_r_v<bool, const M&, const D&>;
+
+template <class D, class M>
+BoundMatcher<D> BindMatcher(const M& m, std::string predicate_description = "<predicate>") {
+  static_assert(kBindable<M, D>, "MockItNow: BindMatcher: callers check kBindable first");
+  BoundMatcher<D> b;
+  if constexpr (std::is_same_v<M, AnyArg>) {
+    b.fn = [](const D&, std::string*) { return true; };
+    b.description = "_";
+  } else if constexpr (IsPredicateArg<M>::value) {
+    auto fn = m.fn;
+    b.fn = [fn](const D& v, std::string*) { return static_cast<bool>(fn(v)); };
+    b.description = m.description;
+  } else if constexpr (ForeignMatcher<M, D>::value) {
+    b.fn = ForeignMatcher<M, D>::Bind(m, &b.description);
+    b.foreign = true;
+  } else if constexpr (kBindable<M, D>) {
+    b.fn = [m](const D& v, std::string*) { return static_cast<bool>(m(v)); };
+    b.description = std::move(predicate_description);
+  }
+  return b;
+}
+
+template <class A, class F>
+ErasedPredicate EraseBound(const F& fn, std::string description) {
+  BoundMatcher<A> b = BindMatcher<A>(fn, std::move(description));
+  ErasedPredicate p;
+  p.type = &typeid(A);
+  p.fn = [f = std::move(b.fn)](const void* v, std::string* why) {
+    return f(*static_cast<const A*>(v), why);
+  };
+  p.description = std::move(b.description);
+  p.foreign = b.foreign;
+  return p;
+}
+
+// An untyped handle's MatchArg: the matcher itself must fix the argument's
+// type (a predicate's parameter, a testing::Matcher<T>).
 template <class F>
 ErasedPredicate ErasePredicate(F fn, std::string description) {
-  ErasedPredicate p;
   if constexpr (IsForeignTyped<F>::value) {
-    using A = Decay<typename ForeignTypedMatcher<F>::type>;
-    std::string described;
-    auto bound = ForeignMatcher<F, A>::Bind(fn, &described);
-    p.type = &typeid(A);
-    p.fn = [bound](const void* v, std::string* why) {
-      return bound(*static_cast<const A*>(v), why);
-    };
-    p.description = std::move(described);
-    p.foreign = true;
+    return EraseBound<Decay<typename ForeignTypedMatcher<F>::type>>(fn, std::move(description));
   } else {
     static_assert(HasCallableArg<std::decay_t<F>>::value,
                   "MockItNow: MatchArg(index, m) on LAST_CALL() or EXPECT_RETURN takes a "
@@ -206,16 +256,11 @@ ErasedPredicate ErasePredicate(F fn, std::string description) {
                   "write testing::Matcher<int*>(testing::Pointee(7)), use "
                   "MOCKITNOW_EXPECT_CALL(fn).With(...), or pass MockItNow::That(matcher) "
                   "as the argument of the recorded call");
-    if constexpr (HasCallableArg<std::decay_t<F>>::value) {
-      using A = typename CallableArg<std::decay_t<F>>::type;
-      p.type = &typeid(A);
-      p.fn = [fn](const void* v, std::string*) {
-        return static_cast<bool>(fn(*static_cast<const A*>(v)));
-      };
-      p.description = std::move(description);
-    }
+    if constexpr (HasCallableArg<std::decay_t<F>>::value)
+      return EraseBound<typename CallableArg<std::decay_t<F>>::type>(fn, std::move(description));
+    else
+      return ErasedPredicate{};
   }
-  return p;
 }
 
 // How one argument is matched.
@@ -256,17 +301,11 @@ class ArgMatcher {
       if constexpr (kText) KeepText();
     }
   }
-  void SetPredicate(std::function<bool(const D&)> fn, std::string desc) {
-    pred_ = [fn = std::move(fn)](const D& v, std::string*) { return fn(v); };
-    desc_ = std::move(desc);
-    foreign_ = false;
-    kind_ = Kind::kPred;
-  }
-  // A matcher that describes itself ("is > 3") and may explain a mismatch.
-  void SetForeign(std::function<bool(const D&, std::string*)> fn, std::string desc) {
-    pred_ = std::move(fn);
-    desc_ = std::move(desc);
-    foreign_ = true;
+  // A predicate, or another library's matcher (BindMatcher made either).
+  void SetBound(BoundMatcher<D> b) {
+    pred_ = std::move(b.fn);
+    desc_ = std::move(b.description);
+    foreign_ = b.foreign;
     kind_ = Kind::kPred;
   }
   // Long texts print elided: say where they differ.
@@ -622,13 +661,8 @@ class TypedExpectation : public ExpectationBase {
       using D = Decay<Param<I>>;
       auto& matcher = std::get<I + kSelf>(matchers_);
       (void)matcher;
-      if constexpr (ForeignMatcher<Mm, D>::value) {
-        std::string described;
-        auto bound = ForeignMatcher<Mm, D>::Bind(m, &described);
-        matcher.SetForeign(std::move(bound), std::move(described));
-      } else if constexpr (std::is_invocable_r_v<bool, const Mm&, const D&>) {
-        matcher.SetPredicate([m](const D& v) { return static_cast<bool>(m(v)); },
-                             description);
+      if constexpr (kBindable<Mm, D>) {
+        matcher.SetBound(BindMatcher<D>(m, description));
       } else {
         Usage("MatchArg(" + std::to_string(index) + "): argument " +
               std::to_string(index) + " of " + reg_->name + " is " + TypeName<D>() +
@@ -736,12 +770,9 @@ class TypedExpectation : public ExpectationBase {
         return;
       }
       auto fn = pred.fn;
-      auto erased = [fn](const D& v, std::string* why) { return fn(&v, why); };
-      if (pred.foreign)
-        std::get<I + kSelf>(matchers_).SetForeign(erased, pred.description);
-      else
-        std::get<I + kSelf>(matchers_).SetPredicate(
-            [erased](const D& v) { return erased(v, nullptr); }, pred.description);
+      std::get<I + kSelf>(matchers_).SetBound(
+          {[fn](const D& v, std::string* why) { return fn(&v, why); }, pred.description,
+           pred.foreign});
     });
   }
   void SetOutErased(std::size_t index, const std::any& value) override {
@@ -1064,14 +1095,10 @@ class TypedExpectation : public ExpectationBase {
     auto& matcher = std::get<I + kSelf>(matchers_);
     if constexpr (std::is_same_v<Decay<Mm>, AnyArg>) {
       matcher.SetAny();
-    } else if constexpr (IsPredicate<Decay<Mm>>::value) {
-      auto fn = m.fn;
-      matcher.SetPredicate([fn](const D& v) { return static_cast<bool>(fn(v)); },
-                           m.description);
-    } else if constexpr (ForeignMatcher<Decay<Mm>, D>::value) {
-      std::string description;
-      auto bound = ForeignMatcher<Decay<Mm>, D>::Bind(m, &description);
-      matcher.SetForeign(std::move(bound), std::move(description));
+    } else if constexpr (IsPredicateArg<Decay<Mm>>::value ||
+                         ForeignMatcher<Decay<Mm>, D>::value) {
+      // A plain callable is a value here (a function-pointer argument).
+      matcher.SetBound(BindMatcher<D>(m));
     } else {
       static_assert(std::is_constructible_v<D, Mm&&>,
                     "MockItNow: With() takes, for each argument, a value of its type, "
@@ -1081,11 +1108,6 @@ class TypedExpectation : public ExpectationBase {
         matcher.SetValue(D(std::forward<Mm>(m)));
     }
   }
-  template <class X>
-  struct IsPredicate : std::false_type {};
-  template <class F>
-  struct IsPredicate<PredicateArg<F>> : std::true_type {};
-
   template <std::size_t... Is>
   bool MatchImpl(const ArgsRef& a, std::string* why, std::index_sequence<Is...>) const {
     (void)a;
@@ -1170,11 +1192,7 @@ class TypedExpectation : public ExpectationBase {
     if (!slot) return false;
     using Fn = std::function<bool(const D&, std::string*)>;
     const Fn& fn = *static_cast<const Fn*>(slot->Matcher());
-    if (slot->Foreign())
-      std::get<I + kSelf>(matchers_).SetForeign(fn, slot->Description());
-    else
-      std::get<I + kSelf>(matchers_).SetPredicate(
-          [fn](const D& v) { return fn(v, nullptr); }, slot->Description());
+    std::get<I + kSelf>(matchers_).SetBound({fn, slot->Description(), slot->Foreign()});
     return true;
   }
   template <std::size_t I, class A>
