@@ -68,6 +68,24 @@ TEST(DirectApi, AFailedPredicateIsDescribed) {
   EXPECT_TRUE(c.Has(Kind::kMissingCall)) << c.All();
 }
 
+// MatchArg takes every kind of matcher With takes, Matches(fn, "why") too.
+TEST(DirectApi, MatchArgTakesMatchesWithItsDescription) {
+  CollectFailures c;
+  {
+    MockItNow::Mocker mocker;
+    MOCKITNOW_EXPECT_CALL(Store::Lookup)
+        .MatchArg(0, Matches([](int k) { return k > 10; }, "greater than 10"))
+        .Return(1)
+        .Times(2);
+    StoreCallers::LookupAll({4}, "main");
+    EXPECT_EQ(c.failures.size(), 1u) << c.All();
+    EXPECT_EQ(StoreCallers::LookupAll({11, 12}, "main"), 2);
+  }
+  EXPECT_EQ(c.failures.size(), 1u) << c.All();
+  EXPECT_TRUE(Contains(c.All(), "argument 0 is 4, which does not satisfy greater than 10"))
+      << c.All();
+}
+
 TEST(DirectApi, WrongValueIsReported) {
   CollectFailures c;
   {

@@ -203,7 +203,11 @@ struct BoundMatcher {
 // Whether BindMatcher<D> takes an M: MockItNow::Any, MockItNow::Matches(fn),
 // a foreign matcher for D (MockItNow/gmock.h), or a predicate on a const D&.
 template <class M, class D>
-constexpr bool kBindable = std::is_same_v<M, AnyArg> || IsPredicateArg<M>::value ||
+struct PredicateTakes : std::false_type {};
+template <class F, class D>
+struct PredicateTakes<PredicateArg<F>, D> : std::is_invocable_r<bool, const F&, const D&> {};
+template <class M, class D>
+constexpr bool kBindable = std::is_same_v<M, AnyArg> || PredicateTakes<M, D>::value ||
                            ForeignMatcher<M, D>::value ||
                            std::is_invocable_r_v<bool, const M&, const D&>;
 
@@ -214,7 +218,7 @@ BoundMatcher<D> BindMatcher(const M& m, std::string predicate_description = "<pr
   if constexpr (std::is_same_v<M, AnyArg>) {
     b.fn = [](const D&, std::string*) { return true; };
     b.description = "_";
-  } else if constexpr (IsPredicateArg<M>::value) {
+  } else if constexpr (PredicateTakes<M, D>::value) {
     auto fn = m.fn;
     b.fn = [fn](const D& v, std::string*) { return static_cast<bool>(fn(v)); };
     b.description = m.description;
