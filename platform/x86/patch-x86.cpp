@@ -174,12 +174,24 @@ bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
     strict = true;
   }
   if ((a & 7) + 5 <= 8) {
+#if defined(__x86_64__)
+    // In assembly: an aligned 8-byte load, then xchg (atomic, a full
+    // barrier). A std::atomic store here is intercepted under
+    // ThreadSanitizer, whose shadow of a code page cannot be written: the
+    // interceptor crashed there (SEGV in __tsan::MemoryAccess).
+    auto* word = reinterpret_cast<std::uint64_t*>(a & ~std::uintptr_t{7});
+    std::uint64_t v;
+    __asm__ __volatile__("movq (%1), %0" : "=r"(v) : "r"(word) : "memory");
+    std::memcpy(reinterpret_cast<Byte*>(&v) + (a & 7), bytes, 5);
+    __asm__ __volatile__("xchgq %0, (%1)" : "+r"(v) : "r"(word) : "memory");
+#else
     // std::atomic<uint64_t> is 8-aligned even on i386 (where alignof(uint64_t)
     // is 4 and clang would turn a plain __atomic_store_n into a libatomic call).
     auto* word = reinterpret_cast<std::atomic<std::uint64_t>*>(a & ~std::uintptr_t{7});
     std::uint64_t v = word->load(std::memory_order_relaxed);
     std::memcpy(reinterpret_cast<Byte*>(&v) + (a & 7), bytes, 5);
     word->store(v, std::memory_order_seq_cst);
+#endif
   } else if (k64 && (a & 15) + 5 <= 16) {
     auto* pair = reinterpret_cast<std::uint64_t*>(lo);
     std::uint64_t v[2];
