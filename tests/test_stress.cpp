@@ -164,7 +164,12 @@ TEST(Stress, MockerEndsWhileOtherThreadsCall) {
   const int rounds = 1000 / kSlow;
   Stress::ManyFn const fns[2] = {&Stress::Work, Stress::kMany[0]};
   const int reals[2] = {kReal5, 5 * 7 + 10};  // Work(5), Many_10(5)
-  std::atomic<int> go{0}, ended_round{0}, in_round{0};  // in_round: a bit a caller
+  // mocked_in[id]: the last round in which caller id made a mocked call. It
+  // is a round number, not a bit that the main thread clears: a caller's
+  // late write of round r can then never count for round r + 1 (with a bit,
+  // such a write could land after the clear and let round r + 1 end while
+  // that caller had not called in it yet).
+  std::atomic<int> go{0}, ended_round{0}, mocked_in[kCallers] = {};
   std::atomic<bool> quit{false};
   std::atomic<long> bad{0}, late{0}, real_after{0};
   auto caller = [&](int id) {
@@ -178,7 +183,7 @@ TEST(Stress, MockerEndsWhileOtherThreadsCall) {
       const int v = fns[r & 1](5);
       if (v == -1) {
         if (after) ++late;
-        if (go.load() == r) in_round.fetch_or(1 << id);
+        if (go.load() == r) mocked_in[id].store(r);
       } else if (v == reals[r & 1]) {
         if (after) ++real_after;
       } else if (v != reals[(r + 1) & 1]) {  // a stale round's function, for real
@@ -198,9 +203,13 @@ TEST(Stress, MockerEndsWhileOtherThreadsCall) {
           return -1;
         });
     mocker->InterceptAllThreads(true);
-    in_round = 0;
     go = r;  // the callers move to fns[r & 1]
-    if (!WaitFor([&] { return in_round.load() == (1 << kCallers) - 1; })) ++stuck;
+    const bool all_in = WaitFor([&] {
+      for (auto& m : mocked_in)
+        if (m.load() != r) return false;
+      return true;
+    });
+    if (!all_in) ++stuck;
     mocker.reset();  // while they call it
     ended_round = r;
     std::vector<std::unique_ptr<unsigned char[]>> scribble;
