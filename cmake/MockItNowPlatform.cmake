@@ -30,6 +30,12 @@ set(_mockitnow_platform ${CMAKE_CURRENT_LIST_DIR}/../platform)
 include(${_mockitnow_platform}/${MOCKITNOW_CPU_FAMILY}/sources.cmake)
 # Symbols and compiler clones, per object format (ELF on every port so far).
 list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/symbols-elf.cpp)
+# Per operating system (Linux on every port so far): holding the other
+# threads while a patchable pad of several NOPs is rewritten (fentry only:
+# the instrument-functions backend patches nothing).
+if(MOCKITNOW_BACKEND STREQUAL "fentry")
+  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/linux/hold-threads-linux.cpp)
+endif()
 
 # libdw (elfutils) reads the debug information: where registered functions
 # were inlined (every ELF build), and where the instrument-functions hook

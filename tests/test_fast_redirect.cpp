@@ -195,14 +195,10 @@ TEST(FastRedirect, APadArmedOrdinarilyStaysACall) {
 // Registering and ending while 4 threads call the function, under the
 // default rule (only the Mocker's thread is intercepted): every call of the
 // Mocker's thread is mocked and counted, every call of the others runs the
-// real body. Patching a pad while other threads run the function is safe
-// only for a single-instruction pad (clang, x86-64): gcc's five NOPs are the
-// documented "register before other threads can run it" case.
+// real body. A pad of several NOPs (gcc, or clang on i386) is patched with
+// the other threads held (platform/linux/hold-threads-linux.cpp).
 TEST(FastRedirect, RegisterAndEndWhileFourThreadsCall) {
   const unsigned char* pad = PadOf(&Fast::Triple);
-  if (!pad_support::IsSingleNopPad(pad))
-    GTEST_SKIP() << "a multi-NOP pad (gcc, or clang on i386) is only patched while no "
-                    "other thread can run it (docs/performance.md)";
   std::atomic<bool> stop{false};
   std::atomic<long> real{0}, wrong{0};
   std::vector<std::thread> threads;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <thread>
+#include <vector>
 
 #include "cut/basics.h"
 #include "pad_support.h"
@@ -70,10 +71,43 @@ TEST(Patchable, CallThroughRunsTheBodyPastThePad) {
   EXPECT_EQ(mocker.CallCount(&Basics::Twice), 1u);
 }
 
-// clang's x86-64 pad is one instruction, patched with one atomic store:
-// another thread may run the function while it is patched and restored. The
-// other pads are several NOPs and not safe for this (docs/performance.md), so
-// for them the form the threading rule is about is pinned instead.
+// Patching and restoring while other threads run the function in a loop
+// (they have no Mocker: every call of theirs runs the real body), 300
+// rounds. clang's x86-64 pad is one instruction, patched with one atomic
+// store. The other pads are several NOPs: while one is patched, every other
+// thread is held, and one stopped part-way through the NOPs resumes after
+// them (platform/linux/hold-threads-linux.cpp); before that, a thread resumed
+// inside the new call and crashed (SIGSEGV at Add+3).
+void PatchWhileThreadsRun(int threads) {
+  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
+  ASSERT_TRUE(IsNopPad(pad)) << "code under test is not built PATCHABLE";
+  std::atomic<bool> stop{false};
+  std::atomic<long> wrong{0}, calls{0};
+  std::vector<std::thread> others;
+  for (int t = 0; t < threads; ++t) {
+    others.emplace_back([&] {
+      while (!stop.load(std::memory_order_relaxed)) {
+        if (Basics::Add(2, 3) != 5) ++wrong;
+        calls.fetch_add(1, std::memory_order_relaxed);
+      }
+    });
+  }
+  while (calls.load() == 0) std::this_thread::yield();
+  long mocked = 0;
+  for (int round = 0; round < 300; ++round) {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add).DefaultReturn(-1);
+    mocked += Basics::Add(2, 3) == -1;
+  }
+  stop = true;
+  for (auto& t : others) t.join();
+  EXPECT_EQ(mocked, 300);
+  EXPECT_EQ(wrong.load(), 0);
+  EXPECT_GT(calls.load(), 300);
+  EXPECT_EQ(Basics::Add(2, 3), 5);
+}
+
+// The pad forms, pinned.
 #if !defined(__clang__)
 TEST(Patchable, GccPadIsFiveOneByteNops) {
   const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
@@ -89,26 +123,16 @@ TEST(Patchable, ClangI386PadIsThreeNops) {
 }
 #else
 TEST(Patchable, SingleNopPadCanBePatchedWhileAnotherThreadRunsIt) {
-  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
-  ASSERT_TRUE(IsNopPad(pad));
-  ASSERT_EQ(pad[0], 0x0f) << "clang's pad is one 5-byte NOP";
-  std::atomic<bool> stop{false};
-  std::atomic<long> wrong{0}, calls{0};
-  std::thread other([&] {
-    while (!stop.load(std::memory_order_relaxed)) {
-      if (Basics::Add(2, 3) != 5) ++wrong;  // this thread has no Mocker: real body
-      ++calls;
-    }
-  });
-  while (calls.load() == 0) std::this_thread::yield();
-  for (int round = 0; round < 300; ++round) {
-    MockItNow::Mocker mocker;
-    REGISTER(Basics::Add).DefaultReturn(-1);
-    EXPECT_EQ(Basics::Add(2, 3), -1);
-  }
-  stop = true;
-  other.join();
-  EXPECT_EQ(wrong.load(), 0);
-  EXPECT_GT(calls.load(), 0);
+  ASSERT_EQ(Pad(reinterpret_cast<const void*>(&Basics::Add))[0], 0x0f)
+      << "clang's pad is one 5-byte NOP";
+  PatchWhileThreadsRun(1);
 }
 #endif  // clang x86-64
+
+// Every pad form, three threads running it. On i386 one: this port's tests
+// run under qemu-i386, whose single descriptor table can give a thread
+// resuming from a signal the TLS of another thread resuming at the same
+// moment (README, Threads); a kernel has no such race.
+TEST(Patchable, PadIsPatchedWhileThreadsRunIt) {
+  PatchWhileThreadsRun(sizeof(void*) == 8 ? 3 : 1);
+}

@@ -209,6 +209,24 @@ bool IsExecutableCode(const void* p);
 // Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
 void PlatformInit();
 
+// Implemented by platform/<os> (Linux: platform/linux/hold-threads-linux.cpp):
+// runs write(arg) while every other thread of the process is held in a
+// signal handler, so that a pad of several instructions can be rewritten
+// with no thread stopped half-way through it. A thread interrupted at an
+// address in (skip_from, skip_to) resumes at skip_to: it has run part of the
+// pad's NOPs, and skipping the rest is what running them would have done.
+// Without other threads, write(arg) simply runs. False, and write() not
+// run: a thread could not be held (it blocks the signal, or did not answer
+// in time); `*error` says which and why.
+bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* skip_to,
+                           bool (*write)(void* arg), void* arg, std::string* error);
+// Implemented by platform/<cpu>-<abi>, for the handler above: where the
+// interrupted program counter is in the handler's ucontext_t.
+std::uintptr_t* InterruptedPc(void* ucontext);
+// Implemented by platform/<cpu>-<abi>: what a held thread does last, before
+// its handler returns (i386: rewrites its own TLS descriptor, see there).
+void BeforeHeldThreadResumes();
+
 }  // namespace internal
 }  // namespace MockItNow
 

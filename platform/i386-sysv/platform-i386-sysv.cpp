@@ -5,6 +5,13 @@
 // them. 0 = no SSE (nothing to save: the CPU has no xmm registers),
 // 1 = SSE (xmm0-2), 2 = AVX enabled by the OS (ymm0-2). Chosen once, here.
 
+#include <asm/ldt.h>
+#include <sys/syscall.h>
+#include <time.h>
+#include <ucontext.h>
+#include <unistd.h>
+
+#include <cstdint>
 #include <string>
 
 #include "MockItNow/internal/core.h"
@@ -35,6 +42,38 @@ std::string RefuseSignature(const SignatureInfo& sig) {
            "pointer or reference";
   }
   return {};
+}
+
+std::uintptr_t* InterruptedPc(void* ucontext) {
+  auto* uc = static_cast<ucontext_t*>(ucontext);
+  return reinterpret_cast<std::uintptr_t*>(&uc->uc_mcontext.gregs[REG_EIP]);
+}
+
+// The thread pointer is %gs, a selector into the descriptor table, and the
+// handler's return reloads it from there. A kernel keeps that descriptor per
+// thread; qemu-i386 (how this port's tests run on x86-64 hosts) keeps one
+// table for the process, holding the descriptor of the thread that wrote it
+// last, so a thread returning from a signal would get another thread's TLS.
+// Writing our own descriptor back first (the TCB's self pointer at %gs:0 is
+// its base; glibc's flags) keeps ours; on a kernel it changes nothing.
+// Held threads resume one after another; the pause first lets the one before
+// finish its return (and its reload) before this one writes the table.
+void BeforeHeldThreadResumes() {
+  const timespec pause = {0, 1000000};  // 1 ms
+  nanosleep(&pause, nullptr);
+  unsigned short gs;
+  std::uintptr_t tcb;
+  __asm__ __volatile__("movw %%gs, %0" : "=r"(gs));
+  if ((gs >> 3) == 0) return;  // no TLS descriptor (a static program before TLS setup)
+  __asm__ __volatile__("movl %%gs:0, %0" : "=r"(tcb));
+  user_desc d = {};
+  d.entry_number = gs >> 3;
+  d.base_addr = static_cast<unsigned>(tcb);
+  d.limit = 0xfffff;
+  d.seg_32bit = 1;
+  d.limit_in_pages = 1;
+  d.useable = 1;
+  syscall(SYS_set_thread_area, &d);
 }
 
 }  // namespace internal

@@ -18,12 +18,13 @@
 //  - That makes patching safe against other threads for clang's x86-64 pad
 //    (one instruction: a thread is before it or past it). gcc's pad, and
 //    clang's on i386, are several instructions: a thread stopped between two
-//    of the NOPs would resume in the middle of the new call. So register (and
-//    end the Mocker) while no other thread can be running a multi-NOP-padded
-//    function being registered; that is the same rule InterceptAllThreads()
-//    already states.
+//    of the NOPs would resume in the middle of the new call. So while such a
+//    pad is armed, every other thread is held in a signal handler and one
+//    stopped inside the NOPs resumes after them (WhileOtherThreadsHeld,
+//    platform/linux). Restoring the NOPs needs no hold: the call is one
+//    instruction.
 //  - A pad crossing a 16-byte boundary (only possible for unaligned -O0
-//    gcc code) is written with a plain copy: the same rule applies.
+//    gcc code) is written with a plain copy, also with the others held.
 //  - Page protection: the page is made writable for the store and set back
 //    to read+execute at once. It stays executable while writable (RWX for
 //    the few instructions of the store) because other threads, and in a
@@ -161,14 +162,18 @@ void CompareExchange16(std::uint64_t* p, std::uint64_t lo, std::uint64_t hi) {
 }
 
 // Writes 5 bytes at `at` in one atomic store where the layout allows it.
-bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
+// On failure `*why` says which step failed and `*err` is its errno: nothing
+// is allocated here, as other threads may be held (one may hold the
+// allocator's lock).
+bool Write5Now(const Byte* at, const Byte bytes[5], const char** why, int* err) {
   const auto a = reinterpret_cast<std::uintptr_t>(at);
   const std::uintptr_t lo = a & ~std::uintptr_t{15}, hi = a + 5;
   const int rwx = PROT_READ | PROT_WRITE | PROT_EXEC;
   bool strict = false;
   if (!Protect(lo, hi, rwx)) {
     if (!Protect(lo, hi, PROT_READ | PROT_WRITE)) {
-      *error = std::string("mprotect of its code page failed: ") + std::strerror(errno);
+      *why = "mprotect of its code page failed: ";
+      *err = errno;
       return false;
     }
     strict = true;
@@ -203,10 +208,47 @@ bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
   }
   (void)strict;
   if (!Protect(lo, hi, PROT_READ | PROT_EXEC)) {
-    *error = std::string("mprotect back to read+execute failed: ") + std::strerror(errno);
+    *why = "mprotect back to read+execute failed: ";
+    *err = errno;
     return false;
   }
   return true;
+}
+
+// True if the 5 bytes at `p` are one instruction: the 5-byte NOP (clang's
+// x86-64 pad), or the call or jmp a pad is armed with. No thread can be
+// stopped inside one.
+bool OneInstruction(const Byte* p) {
+  return p[0] == 0xe8 || p[0] == 0xe9 ||
+         (p[0] == 0x0f && p[1] == 0x1f && p[2] == 0x44 && p[3] == 0x00);
+}
+
+// Writes the 5 bytes of a pad. Where a thread could be stopped inside the
+// old bytes (several NOPs: gcc's pad, clang's on i386) or could fetch a half
+// written pad (the plain copy), every other thread is held meanwhile and one
+// stopped part-way through the NOPs resumes after them
+// (WhileOtherThreadsHeld); otherwise the one atomic store is enough.
+bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
+  const auto a = reinterpret_cast<std::uintptr_t>(at);
+  const bool atomic = (a & 7) + 5 <= 8 || (k64 && (a & 15) + 5 <= 16);
+  struct Args {
+    const Byte* at;
+    const Byte* bytes;
+    const char* why;
+    int err;
+  } args{at, bytes, nullptr, 0};
+  auto write = [](void* p) {
+    auto* w = static_cast<Args*>(p);
+    return Write5Now(w->at, w->bytes, &w->why, &w->err);
+  };
+  std::string hold_error;
+  if (atomic && OneInstruction(at)) {
+    if (write(&args)) return true;
+  } else if (WhileOtherThreadsHeld(at, at + 5, write, &args, &hold_error)) {
+    return true;
+  }
+  *error = args.why ? std::string(args.why) + std::strerror(args.err) : hold_error;
+  return false;
 }
 
 }  // namespace

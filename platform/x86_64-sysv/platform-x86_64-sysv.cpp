@@ -4,6 +4,9 @@
 // xmm would lose the upper halves of __m256/__m512 arguments whenever the
 // dispatcher (or glibc under it) runs vzeroupper; saving zmm on a CPU without
 // AVX-512 would fault.
+#include <ucontext.h>
+
+#include <cstdint>
 #include <string>
 
 #include "MockItNow/internal/core.h"
@@ -26,6 +29,15 @@ void PlatformInit() {
 // -pg -mfentry sees every argument register (zmm0-7 in full with AVX-512)
 // and the hidden result pointer: any signature FnTraits accepts can be mocked.
 std::string RefuseSignature(const SignatureInfo&) { return {}; }
+
+std::uintptr_t* InterruptedPc(void* ucontext) {
+  auto* uc = static_cast<ucontext_t*>(ucontext);
+  return reinterpret_cast<std::uintptr_t*>(&uc->uc_mcontext.gregs[REG_RIP]);
+}
+
+// %fs (the thread pointer) is the kernel's per-thread state on x86-64:
+// nothing for the handler to put back.
+void BeforeHeldThreadResumes() {}
 
 }  // namespace internal
 }  // namespace MockItNow
