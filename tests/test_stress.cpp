@@ -13,16 +13,12 @@
 #include <pthread.h>
 #include <signal.h>
 #include <sys/time.h>
-#if defined(__i386__)
-#include <asm/ldt.h>  // user_desc
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
 #include <memory>
 #include <thread>
 #include <vector>
 
 #include "cut/stress.h"
+#include "qemu_tls.h"
 #include "test_support.h"
 
 namespace {
@@ -285,28 +281,10 @@ void CallMockedInHandler(int) {
 
 
 #if defined(__i386__)
-// qemu-i386, which runs the i386 legs here, keeps one descriptor table for
-// all threads: the last thread started owns the TLS entry, and a return from
-// a signal handler reloads %gs from it, so the interrupted thread wakes up with
-// another thread's TLS (pthread_self() changes; a join of the sender then
-// fails with EDEADLK). No real kernel does that. On i386 the storm therefore
-// comes from an interval timer, with no second thread, after this thread's
-// own entry is written back (earlier tests in the same process may have
-// started threads); on a real kernel that rewrite changes nothing.
-void ReloadOwnTlsDescriptor() {
-  unsigned short gs;
-  std::uintptr_t tcb;
-  asm volatile("movw %%gs, %0" : "=r"(gs));
-  asm volatile("movl %%gs:0, %0" : "=r"(tcb));  // the TCB's pointer to itself
-  user_desc d = {};
-  d.entry_number = gs >> 3;
-  d.base_addr = static_cast<unsigned>(tcb);
-  d.limit = 0xfffff;
-  d.seg_32bit = 1;
-  d.limit_in_pages = 1;
-  d.useable = 1;
-  ASSERT_EQ(syscall(SYS_set_thread_area, &d), 0);
-}
+// qemu-i386 gives a thread that returns from a signal handler the TLS of
+// the last thread started (qemu_tls.h). On i386 the storm therefore comes
+// from an interval timer, with no second thread, after this thread's own
+// TLS entry is written back.
 constexpr int kStormSignal = SIGALRM;
 #else
 constexpr int kStormSignal = SIGUSR1;
@@ -348,7 +326,7 @@ TEST(Stress, SignalHandlersCallingMockedFunctionsFindTheirOwnCall) {
     REGISTER(Stress::Work).DefaultReturn(-1);
     REGISTER(*Stress::kMany[0]).DefaultReturn(-2);
 #if defined(__i386__)
-    ReloadOwnTlsDescriptor();
+    ASSERT_TRUE(mockitnow_test::KeepOwnTlsDescriptor());
     itimerval every = {{0, 20}, {0, 20}};  // 20 us: as fast as the timer fires
     ASSERT_EQ(setitimer(ITIMER_REAL, &every, nullptr), 0);
     // Every signal is counted where it is handled: 10^5 / kSlow of them.

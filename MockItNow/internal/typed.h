@@ -925,6 +925,21 @@ class TypedExpectation : public ExpectationBase {
   // test says IgnoreArg(s).
   void MarkArgsUnknown() { MarkImpl(std::make_index_sequence<kArity>{}); }
   bool RunsOriginal() const { return action_ == ActionKind::kCallOriginal; }
+  // Whether PerformWithoutArgs() has an answer of its own; if not it falls
+  // back on Nothing(), which needs a value it can make up.
+  bool AnswersWithoutArgs() const {
+    return action_ == ActionKind::kReturn || action_ == ActionKind::kThrow ||
+           (action_ == ActionKind::kInvoke && kCount == 0);
+  }
+  // Whether Nothing() can make up a value of the return type.
+  static constexpr bool kHasNothing =
+      std::is_void_v<R> || (!std::is_reference_v<R> && std::is_default_constructible_v<R>);
+  static std::string NoValueMessage(const Registration* reg) {
+    return "MockItNow: no return value is set for " + reg->name + ", which returns " +
+           DeclaredTypeName<R>() +
+           " (a reference or a type without a default constructor): use "
+           "EXPECT_RETURN(call, value) or Return(value)";
+  }
   // Spies count the call; their arguments stay empty ("not captured").
   void CountWithoutArgs() {
     if (capture_) captured_.emplace_back();
@@ -972,22 +987,21 @@ class TypedExpectation : public ExpectationBase {
   // can be made up (a reference, a type without a default constructor), the
   // real function runs, and the failure says so: throwing instead would end
   // the program when the call is made from a destructor or a noexcept
-  // function. Only a backend that cannot read the arguments (`args` null)
-  // has nothing to call the real function with, and throws.
+  // function. A backend that cannot read the arguments (`args` null) has
+  // nothing to call the real function with: its hook asks kHasNothing and
+  // AnswersWithoutArgs() first and lets the body run (Trampoline::Decide),
+  // so the throw below is never reached from it.
   static R Nothing(Registration* reg, ArgsRef* args = nullptr) {
     if constexpr (std::is_void_v<R>) {
       (void)reg;
       (void)args;
       return;
-    } else if constexpr (!std::is_reference_v<R> && std::is_default_constructible_v<R>) {
+    } else if constexpr (kHasNothing) {
       (void)reg;
       (void)args;
       return R{};
     } else {
-      std::string msg = "MockItNow: no return value is set for " + reg->name +
-                        ", which returns " + DeclaredTypeName<R>() +
-                        " (a reference or a type without a default constructor): "
-                        "use EXPECT_RETURN(call, value) or Return(value)";
+      std::string msg = NoValueMessage(reg);
       if (args) {
         reg->session->ReportUsage(msg + "; the real function ran instead",
                                   reg->loc.file.c_str(), reg->loc.line);
@@ -1301,6 +1315,19 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
         ts.no_args.pin = nullptr;
         return 0;
       }
+      if constexpr (!E::kHasNothing) {
+        // No value to return and no arguments to call the body with from
+        // here: the hook lets the body run, which is the real function
+        // (throwing would end the program in a destructor or noexcept code).
+        if (!chosen || !chosen->AnswersWithoutArgs()) {
+          if (chosen) chosen->CountWithoutArgs();
+          s->ReportUsage(E::NoValueMessage(reg) + "; the real function ran instead",
+                         reg->loc.file.c_str(), reg->loc.line);
+          PinScope done(ts.no_args.pin);
+          ts.no_args.pin = nullptr;
+          return 0;
+        }
+      }
       ts.no_args.chosen = chosen;
     } catch (...) {
       ts.no_args.error = std::current_exception();
@@ -1311,6 +1338,9 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
     ThreadState& ts = TS();
     ThreadState::NoArgsCall call = std::move(ts.no_args);
     ts.no_args = {};
+    // The hook raised the guard for the way here (cyg-x86.cpp, Enter): a
+    // signal handler's mocked call could otherwise overwrite ts.no_args.
+    ts.guard = false;
     PinScope pin(call.pin);
     GuardScope guard;
     if (call.error) std::rethrow_exception(call.error);
@@ -1343,7 +1373,10 @@ struct Trampoline : ConvEntry<C, Trampoline<C, M, R, P...>, R, P...> {
       ptr[i] = copied ? bytes + (p - from.bytes) : p;
     }
     (void)ptr;
-    return Handle({reg, TakePin()}, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
+    const ThreadState::Handoff handoff{reg, TakePin()};
+    // Taken: the guard the hook raised for the way here comes down (see Finish).
+    TS().guard = false;
+    return Handle(handoff, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
   }
 
   // How FinishWithArgs wants each parameter; the backend copies kValue ones

@@ -120,10 +120,28 @@ void ReportOnce(Registration* reg, MakeMessage make) {
   reg->session->ReportUsage(make(), reg->loc.file.c_str(), reg->loc.line);
 }
 
+// The re-entrancy guard stays up from the hand-off until the resumed
+// function has taken what it needs from ThreadState (ts.pin, ts.args_call,
+// ts.no_args: one slot each, not a stack): a signal handler that lands in
+// that window and calls a mocked function runs the real one (the rule for
+// handlers inside MockItNow's own code) instead of overwriting them. Every
+// return below lowers it (WindowClosed); of the resumed targets, Finish and
+// FinishWithArgs lower it (typed.h), and the i386 trampoline path lowers it
+// here, its hand-off being on the stack PushHandoff keeps.
+struct WindowClosed {
+  ThreadState& ts;
+  bool armed = true;
+  ~WindowClosed() {
+    if (armed) ts.guard = false;
+  }
+};
+
 __attribute__((noinline)) void Enter(void* fn, void* ra) {
   void* target = mockitnow_dispatch(fn, nullptr);
   if (!target) return;
   ThreadState& ts = TS();
+  ts.guard = true;  // before the pop: a handler from here on runs the real function
+  WindowClosed closed{ts};
   const ThreadState::Handoff handoff = PopHandoff(ts);
   Registration* reg = handoff.reg;
   ts.pin = handoff.pin;  // to Decide or FinishWithArgs, or released below
@@ -173,13 +191,17 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
       }
       if (read) {
         ts.args_call.reg = reg;
+        closed.armed = false;  // FinishWithArgs lowers the guard
         mockitnow_cyg_resume(w.regs, reg->args_target);
       }
     }
     if (reg->no_args_decide(reg) == 0) return;  // call the original: run the body
     target = reg->no_args_target;
+    closed.armed = false;  // Finish lowers the guard
   } else {
     PushHandoff(ts, reg, TakePin());  // the typed trampoline pops it (just freed)
+    ts.guard = false;                 // nested hand-offs are safe on that stack
+    closed.armed = false;
   }
   mockitnow_cyg_resume(w.regs, target);
 }

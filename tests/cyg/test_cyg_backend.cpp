@@ -8,6 +8,12 @@
 // arguments through DWARF, which clang -O0 gets wrong, so it refuses there;
 // on i386 they are on the stack, and fentry always can), the same test checks
 // the behaviour of the build it is in: the capability, or the expected error.
+#include <signal.h>
+#include <sys/time.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -15,6 +21,7 @@
 #include "cut/cyg_cut.h"
 #include "cyg_build.h"
 #include "cut/cyg_shared.h"
+#include "qemu_tls.h"
 #include "test_support.h"
 
 using mockitnow_test::CollectFailures;
@@ -315,6 +322,78 @@ TEST(CygThreads, OtherThreadsRunForRealByDefault) {
   t.join();
   EXPECT_EQ(seen, 84);
   EXPECT_EQ(CygCallers::AnswerTwice(), 16);
+}
+
+// ---- signals ---------------------------------------------------------------------
+
+namespace {
+std::atomic<long> g_handled{0}, g_handler_real{0}, g_handler_wrong{0};
+// Alternates between a function whose arguments the hook reads (ts.args_call
+// on x86-64) and one it cannot read them for (-g0: ts.no_args), the two
+// one-slot hand-offs of this backend. A handler landing inside MockItNow's
+// own code runs the real function: the rule, counted apart.
+void CallMockedInHandler(int) {
+  const long n = g_handled.load(std::memory_order_relaxed);
+  const int v = (n & 1) ? Cyg::Doubled(3) : CygNoDebugTimes100(3);
+  if (v == ((n & 1) ? 6 : 300))
+    g_handler_real.fetch_add(1, std::memory_order_relaxed);
+  else if (v != -2)
+    g_handler_wrong.fetch_add(1, std::memory_order_relaxed);
+  g_handled.fetch_add(1, std::memory_order_release);
+}
+}  // namespace
+
+// A timer's signals (every 20 us) land in a loop of mocked calls, each
+// handler calling another mocked function. On this backend the hook hands
+// its state to the resumed function in one slot per thread: a handler that
+// landed between the two overwrote it, and the interrupted call got the
+// handler's answer, nothing, or crashed (Handle with no registration). The
+// guard now covers that window (platform/x86/cyg-x86.cpp, Enter).
+TEST(CygSignals, HandlersCallingMockedFunctionsFindTheirOwnCall) {
+  ASSERT_TRUE(mockitnow_test::KeepOwnTlsDescriptor());  // qemu-i386 (qemu_tls.h)
+  struct sigaction sa = {}, old = {};
+  sa.sa_handler = &CallMockedInHandler;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  ASSERT_EQ(sigaction(SIGALRM, &sa, &old), 0);
+  g_handled = 0;
+  g_handler_real = 0;
+  g_handler_wrong = 0;
+  constexpr long kHandled = 20000, kMocked = 2000;
+  long wrong = 0, calls = 0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(Cyg::Add).DefaultReturn(-1);
+    REGISTER(CygNoDebug).DefaultReturn(-1);
+    REGISTER(Cyg::Doubled).DefaultReturn(-2);
+    REGISTER(CygNoDebugTimes100).DefaultReturn(-2);
+    itimerval every = {{0, 20}, {0, 20}};
+    ASSERT_EQ(setitimer(ITIMER_REAL, &every, nullptr), 0);
+    auto enough = [] {
+      const long handled = g_handled.load(std::memory_order_acquire);
+      return handled >= kHandled &&
+             handled - g_handler_real.load(std::memory_order_relaxed) >= kMocked;
+    };
+    while (!enough() && std::chrono::steady_clock::now() < until) {
+      for (int i = 0; i < 200; ++i) {
+        if (Cyg::Add(2, 3) != -1) ++wrong;
+        if (CygNoDebug(1, 2) != -1) ++wrong;
+        calls += 2;
+      }
+    }
+    itimerval off = {};
+    setitimer(ITIMER_REAL, &off, nullptr);
+  }
+  sigaction(SIGALRM, &old, nullptr);
+  const long handled = g_handled.load(), mocked = handled - g_handler_real.load();
+  std::printf("%ld calls, %ld signals handled, %ld of them by a mocked call\n", calls,
+              handled, mocked);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(g_handler_wrong.load(), 0);
+  EXPECT_GE(handled, kHandled);
+  EXPECT_GE(mocked, kMocked);
+  EXPECT_EQ(Cyg::Add(2, 3), 5);
 }
 
 // ---- members ---------------------------------------------------------------------

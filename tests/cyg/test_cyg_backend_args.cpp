@@ -202,6 +202,38 @@ TEST(CygArgKinds, RecordedOutSlots) {
 
 // ---- where the debug information cannot help ------------------------------------
 
+// A call with nothing to return, of a function returning a reference (no
+// value can be made up), from a destructor: the real function runs and the
+// Mocker reports it. Where the backend reads no arguments (-g0, x86-64
+// instrument-functions) the hook lets the body run; before, the call threw
+// UnexpectedCallError out of the destructor, and std::terminate ended the
+// program. Also for an expectation without Return().
+TEST(CygDwarf, NoValueToReturnRunsTheRealFunctionEvenWithoutArguments) {
+  struct Closer {
+    std::string* out;
+    ~Closer() { *out = CygNoDebugName(3); }
+  };
+  for (bool expected : {false, true}) {
+    CollectFailures failures;
+    std::string got;
+    {
+      MockItNow::Mocker mocker;
+      if (expected)
+        MOCKITNOW_EXPECT_CALL(CygNoDebugName);
+      else
+        REGISTER(CygNoDebugName);
+      { Closer closer{&got}; }
+      EXPECT_EQ(mocker.CallCount(&CygNoDebugName), 1u);
+    }
+    EXPECT_EQ(got, "three") << "expected: " << expected;
+    EXPECT_TRUE(failures.Has(Kind::kUsage)) << failures.All();
+    EXPECT_TRUE(Contains(failures.All(), "no return value is set for CygNoDebugName(int)"))
+        << failures.All();
+    EXPECT_TRUE(Contains(failures.All(), "the real function ran instead")) << failures.All();
+    EXPECT_EQ(failures.Has(Kind::kUnexpectedCall), !expected) << failures.All();
+  }
+}
+
 // Compiled with -g0: returning works without debug information; matching
 // says what is missing (x86-64 instrument-functions only).
 TEST(CygDwarf, NoDebugInformation) {

@@ -110,6 +110,10 @@ int Unoptimised(int a, int b);
 
 // Defined in cut/cyg_nodebug.cpp: instrumented, but compiled with -g0.
 int CygNoDebug(int a, int b);
+// The name of i % 4 ("zero" ... "three"): a reference, so a mock has no
+// value to make up for it.
+const std::string& CygNoDebugName(int i);
+int CygNoDebugTimes100(int a);
 // Defined in cut/cyg_o0.cpp: instrumented, compiled with -O0.
 int CygUnoptimised(int a, int b);
 

@@ -4,3 +4,10 @@
 #include "cut/cyg_cut.h"
 
 int CygNoDebug(int a, int b) { return a * 10 + b; }
+
+const std::string& CygNoDebugName(int i) {
+  static const std::string names[4] = {"zero", "one", "two", "three"};
+  return names[i % 4];
+}
+
+int CygNoDebugTimes100(int a) { return a * 100; }
