@@ -504,6 +504,25 @@ using OutPointee = std::conditional_t<kOutPointer<T>,
                                       std::remove_pointer_t<Decay<T>>,
                                       std::remove_reference_t<T>>;
 
+// Whether converting the arithmetic value v to T is defined at all: floating
+// into floating within T's range (or infinite); floating into integer when
+// the truncated value is in T's range (NaN never). The bounds are exact in V
+// (T's lowest is 0 or -2^digits, and 2^digits), so no conversion of an
+// out-of-range value happens here. Integer sources always convert.
+template <class T, class V>
+bool ConversionDefined(const V& v) {
+  if constexpr (std::is_floating_point_v<V> && std::is_floating_point_v<T>) {
+    return !(std::fabs(v) > static_cast<V>(std::numeric_limits<T>::max())) || std::isinf(v);
+  } else if constexpr (std::is_floating_point_v<V> && std::is_arithmetic_v<T> &&
+                       !std::is_same_v<T, bool>) {
+    return std::trunc(v) >= static_cast<V>(std::numeric_limits<T>::lowest()) &&
+           v < std::ldexp(V(1), std::numeric_limits<T>::digits);
+  } else {
+    (void)v;
+    return true;
+  }
+}
+
 // Whether the arithmetic value v keeps its value as a T, so that a value given
 // to EXPECT_RETURN, Return or SetOut is never silently changed (5000000000LL
 // into an int, 2.9 into an int, -1 into an unsigned). Rounding between
@@ -518,13 +537,9 @@ bool KeepsValue(const V& v) {
   } else if constexpr (std::is_same_v<T, bool>) {
     return v == V(0) || v == V(1);
   } else if constexpr (std::is_floating_point_v<T> && std::is_floating_point_v<V>) {
-    // (Converting a value beyond T's range is undefined: compare instead.)
-    return !(std::fabs(v) > static_cast<V>(std::numeric_limits<T>::max())) ||
-           std::isinf(v) || sizeof(T) >= sizeof(V);
+    return ConversionDefined<T>(v) || sizeof(T) >= sizeof(V);  // rounding is no loss
   } else if constexpr (std::is_floating_point_v<V>) {  // floating into integer
-    // [lowest, 2^digits) is exact in V: the range check needs no conversion of T.
-    return std::trunc(v) == v && v >= static_cast<V>(std::numeric_limits<T>::lowest()) &&
-           v < std::ldexp(V(1), std::numeric_limits<T>::digits);
+    return std::trunc(v) == v && ConversionDefined<T>(v);
   } else if constexpr (std::is_floating_point_v<T>) {  // integer into floating
     const T t = static_cast<T>(v);
     return t >= static_cast<T>(std::numeric_limits<V>::lowest()) &&
@@ -544,12 +559,7 @@ std::string LossText(const V& v, const std::string& target) {
     (void)target;
     return std::string();  // not judged: KeepsValue is true for such pairs
   } else {
-    bool defined = true;  // a floating value beyond T's range has no defined conversion
-    if constexpr (std::is_floating_point_v<V> && std::is_floating_point_v<T>)
-      defined = !(std::fabs(v) > static_cast<V>(std::numeric_limits<T>::max()));
-    else if constexpr (std::is_floating_point_v<V>)
-      defined = v > static_cast<V>(std::numeric_limits<T>::lowest()) - V(1) &&
-                v < std::ldexp(V(1), std::numeric_limits<T>::digits);
+    const bool defined = ConversionDefined<T>(v);  // else there is no value to show
     return "the value " + PrintValue(v) + " (" + TypeName<V>() + ") " +
            (defined ? "would become " + PrintValue(static_cast<T>(v)) + " as "
                     : std::string("does not fit in ")) +
