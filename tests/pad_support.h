@@ -30,8 +30,9 @@ inline bool IsNopPad(const unsigned char* p) {
          (p[0] == 0x0f && p[1] == 0x1f && p[2] == 0x44 && p[3] == 0x00);
 }
 
-// One 5-byte NOP (clang, x86-64): patching it is safe while other threads
-// run the function; several NOPs are not (docs/performance.md, the rule).
+// One 5-byte NOP (clang, x86-64): patched with one atomic store while other
+// threads run; a pad of several NOPs is patched with them held
+// (docs/performance.md, the threading rule).
 inline bool IsSingleNopPad(const unsigned char* p) {
   return p[0] == 0x0f && p[1] == 0x1f && p[2] == 0x44 && p[3] == 0x00;
 }

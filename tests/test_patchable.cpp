@@ -2,6 +2,10 @@
 // becomes a call to the hook while a function is registered and is restored
 // when the Mocker ends. test_patchable always links a PATCHABLE build of the
 // code under test (tests/CMakeLists.txt).
+#include <pthread.h>
+#include <signal.h>
+#include <stdlib.h>
+
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
@@ -135,4 +139,75 @@ TEST(Patchable, SingleNopPadCanBePatchedWhileAnotherThreadRunsIt) {
 // moment (README, Threads); a kernel has no such race.
 TEST(Patchable, PadIsPatchedWhileThreadsRunIt) {
   PatchWhileThreadsRun(sizeof(void*) == 8 ? 3 : 1);
+}
+
+// A pad of several NOPs cannot be patched safely while a running thread
+// blocks the hold signal, nor once the program has its own handler for that
+// signal: either is a usage error that says so, and the pad keeps its NOPs.
+// (Under qemu-i386 signal masks are the emulator's, not in /proc: there the
+// thread is simply one that did not stop in time.) A one-NOP pad needs no
+// hold and registers.
+TEST(Patchable, PadOfSeveralNopsIsRefusedWhileAThreadCannotBeHeld) {
+  const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));
+  ASSERT_TRUE(IsNopPad(pad));
+  const bool several = !pad_support::IsSingleNopPad(pad);
+  unsigned char before[5];
+  std::memcpy(before, pad, 5);
+  setenv("MOCKITNOW_HOLD_TIMEOUT_MS", "300", 1);
+  std::atomic<bool> stop{false}, blocked{false};
+  std::thread spinner([&] {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGRTMAX - 2);
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+    blocked = true;
+    while (!stop.load(std::memory_order_relaxed)) {
+    }
+  });
+  while (!blocked.load()) std::this_thread::yield();
+  {
+    MockItNow::Mocker mocker;
+    if (several) {
+      const std::string msg = mockitnow_test::UsageMessage([&] { REGISTER(Basics::Add); });
+      EXPECT_TRUE(mockitnow_test::Contains(msg, "could not be patched")) << msg;
+      EXPECT_TRUE(mockitnow_test::Contains(msg, "blocks signal " +
+                                                    std::to_string(SIGRTMAX - 2)) ||
+                  mockitnow_test::Contains(msg, "did not stop within 300 ms"))
+          << msg;
+      EXPECT_TRUE(mockitnow_test::Contains(msg, "nothing was changed")) << msg;
+      EXPECT_EQ(std::memcmp(pad, before, 5), 0) << "the pad keeps its NOPs";
+    } else {
+      REGISTER(Basics::Add).DefaultReturn(-1);
+      EXPECT_EQ(Basics::Add(2, 3), -1);
+    }
+  }
+  stop = true;
+  spinner.join();
+  // The program's own handler for the hold signal.
+  struct sigaction mine = {}, old = {};
+  mine.sa_handler = [](int) {};
+  sigemptyset(&mine.sa_mask);
+  ASSERT_EQ(sigaction(SIGRTMAX - 2, &mine, &old), 0);
+  stop = false;
+  std::thread runner([&] {
+    while (!stop.load(std::memory_order_relaxed)) {
+    }
+  });
+  {
+    MockItNow::Mocker mocker;
+    if (several) {
+      const std::string msg = mockitnow_test::UsageMessage([&] { REGISTER(Basics::Add); });
+      EXPECT_TRUE(mockitnow_test::Contains(msg, "handler")) << msg;
+      EXPECT_TRUE(mockitnow_test::Contains(msg, "MOCKITNOW_HOLD_SIGNAL")) << msg;
+      EXPECT_EQ(std::memcmp(pad, before, 5), 0) << "the pad keeps its NOPs";
+    } else {
+      REGISTER(Basics::Add).DefaultReturn(-1);
+      EXPECT_EQ(Basics::Add(2, 3), -1);
+    }
+  }
+  stop = true;
+  runner.join();
+  sigaction(SIGRTMAX - 2, &old, nullptr);
+  unsetenv("MOCKITNOW_HOLD_TIMEOUT_MS");
+  EXPECT_EQ(Basics::Add(2, 3), 5);
 }

@@ -72,7 +72,30 @@ void OnHold(int, siginfo_t* info, void* ucontext) {
 
 bool InstallHandler(std::string* error) {
   static bool installed = false;
-  if (installed) return true;
+  if (installed) {
+    // Still ours? The program may have taken the signal since.
+    struct sigaction now = {};
+    if (sigaction(HoldSignal(), nullptr, &now) == 0 && (now.sa_flags & SA_SIGINFO) &&
+        now.sa_sigaction == &OnHold)
+      return true;
+    *error = "signal " + std::to_string(HoldSignal()) +
+             " has another handler now, and MockItNow sends it to hold every other "
+             "thread while it rewrites the function's pad of several NOPs; nothing was "
+             "changed. Set MOCKITNOW_HOLD_SIGNAL to a signal the program does not use";
+    return false;
+  }
+  struct sigaction before = {};
+  if (sigaction(HoldSignal(), nullptr, &before) == 0 &&
+      ((before.sa_flags & SA_SIGINFO) ? before.sa_sigaction != nullptr
+                                      : (before.sa_handler != SIG_DFL &&
+                                         before.sa_handler != SIG_IGN))) {
+    *error = "signal " + std::to_string(HoldSignal()) +
+             " already has a handler in this program, and MockItNow needs it to hold "
+             "every other thread while it rewrites the function's pad of several NOPs; "
+             "nothing was changed. Set MOCKITNOW_HOLD_SIGNAL to a signal the program "
+             "does not use";
+    return false;
+  }
   struct sigaction sa = {};
   sa.sa_sigaction = &OnHold;
   sa.sa_flags = SA_SIGINFO | SA_RESTART;
