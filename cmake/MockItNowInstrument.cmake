@@ -60,8 +60,13 @@ function(mockitnow_instrument target)
       # -g1 leaves out an inlined copy folded into its caller's arithmetic,
       # clang -g1 every linkage name (no parameter types in the caller's
       # name, no matching of an `inline` function's copies across files).
-      if(NOT " ${CMAKE_${_lang}_FLAGS} ${CMAKE_${_lang}_FLAGS_${_config}} ${_own_options}"
-         MATCHES "[ ;]-g")
+      # So a build whose own level is below 2 (-g0, -g1, -gline-tables-only,
+      # -gmlt, -gline-directives-only; common to keep release binaries
+      # small) gets -g too: it comes after the build's flags, and the last
+      # level given wins, for the code under test only.
+      set(_build_flags " ${CMAKE_${_lang}_FLAGS} ${CMAKE_${_lang}_FLAGS_${_config}} ${_own_options} ")
+      if(_build_flags MATCHES "[ ;]-g(0|1|line-tables-only|mlt|line-directives-only)[ ;]"
+         OR NOT _build_flags MATCHES "[ ;]-g")
         list(APPEND _debug_langs ${_lang})
       endif()
       if(NOT CMAKE_${_lang}_COMPILER_ID MATCHES "^(GNU|Clang)$")

@@ -922,11 +922,13 @@ class TypedExpectation : public ExpectationBase {
         return CallThrough(reg_, args);
       case ActionKind::kReturn:
         if constexpr (!std::is_void_v<R>) return TakeReturn();
-        return Nothing(reg_);
+        return Nothing(reg_, &args);
       case ActionKind::kNone:
         break;
     }
-    return Nothing(reg_);
+    // An expectation that says nothing to return: with the arguments at
+    // hand, Nothing() can run the real function where no value can be made.
+    return Nothing(reg_, &args);
   }
 
   // ----- backends whose hook cannot read the arguments -----
