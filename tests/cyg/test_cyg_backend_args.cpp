@@ -210,24 +210,24 @@ TEST(CygArgKinds, RecordedOutSlots) {
 // program. Also for an expectation without Return().
 TEST(CygDwarf, NoValueToReturnRunsTheRealFunctionEvenWithoutArguments) {
   struct Closer {
-    std::string* out;
-    ~Closer() { *out = CygNoDebugName(3); }
+    long* out;
+    ~Closer() { *out = CygNoDebugSlot(3); }
   };
   for (bool expected : {false, true}) {
     CollectFailures failures;
-    std::string got;
+    long got = 0;
     {
       MockItNow::Mocker mocker;
       if (expected)
-        MOCKITNOW_EXPECT_CALL(CygNoDebugName);
+        MOCKITNOW_EXPECT_CALL(CygNoDebugSlot);
       else
-        REGISTER(CygNoDebugName);
+        REGISTER(CygNoDebugSlot);
       { Closer closer{&got}; }
-      EXPECT_EQ(mocker.CallCount(&CygNoDebugName), 1u);
+      EXPECT_EQ(mocker.CallCount(&CygNoDebugSlot), 1u);
     }
-    EXPECT_EQ(got, "three") << "expected: " << expected;
+    EXPECT_EQ(got, 30) << "expected: " << expected;
     EXPECT_TRUE(failures.Has(Kind::kUsage)) << failures.All();
-    EXPECT_TRUE(Contains(failures.All(), "no return value is set for CygNoDebugName(int)"))
+    EXPECT_TRUE(Contains(failures.All(), "no return value is set for CygNoDebugSlot(int)"))
         << failures.All();
     EXPECT_TRUE(Contains(failures.All(), "the real function ran instead")) << failures.All();
     EXPECT_EQ(failures.Has(Kind::kUnexpectedCall), !expected) << failures.All();

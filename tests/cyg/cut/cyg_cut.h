@@ -110,9 +110,9 @@ int Unoptimised(int a, int b);
 
 // Defined in cut/cyg_nodebug.cpp: instrumented, but compiled with -g0.
 int CygNoDebug(int a, int b);
-// The name of i % 4 ("zero" ... "three"): a reference, so a mock has no
-// value to make up for it.
-const std::string& CygNoDebugName(int i);
+// Slot i % 4 of {0, 10, 20, 30}: a reference, so a mock has no value to
+// make up for it.
+const long& CygNoDebugSlot(int i);
 int CygNoDebugTimes100(int a);
 // Defined in cut/cyg_o0.cpp: instrumented, compiled with -O0.
 int CygUnoptimised(int a, int b);

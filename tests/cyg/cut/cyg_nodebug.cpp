@@ -5,9 +5,11 @@
 
 int CygNoDebug(int a, int b) { return a * 10 + b; }
 
-const std::string& CygNoDebugName(int i) {
-  static const std::string names[4] = {"zero", "one", "two", "three"};
-  return names[i % 4];
+// (No std::string here: clang's -finstrument-functions leaves libstdc++ 12's
+// always-inline string internals as calls the library does not export.)
+const long& CygNoDebugSlot(int i) {
+  static const long slots[4] = {0, 10, 20, 30};
+  return slots[i % 4];
 }
 
 int CygNoDebugTimes100(int a) { return a * 100; }
