@@ -343,7 +343,7 @@ void CallMockedInHandler(int) {
 }
 }  // namespace
 
-// A timer's signals (every 20 us) land in a loop of mocked calls, each
+// A timer's signals (every 20 us; 200 us on i386) land in a loop of mocked calls, each
 // handler calling another mocked function. On this backend the hook hands
 // its state to the resumed function in one slot per thread: a handler that
 // landed between the two overwrote it, and the interrupted call got the
@@ -359,7 +359,12 @@ TEST(CygSignals, HandlersCallingMockedFunctionsFindTheirOwnCall) {
   g_handled = 0;
   g_handler_real = 0;
   g_handler_wrong = 0;
-  constexpr long kHandled = 20000, kMocked = 2000;
+  // qemu-i386 (the i386 legs) runs a handler's unwinding hook far slower
+  // than the timer fires: fewer signals there, further apart, or they take
+  // all the loop's time.
+  constexpr bool k32 = sizeof(void*) == 4;
+  constexpr long kHandled = k32 ? 5000 : 20000, kMocked = k32 ? 500 : 2000;
+  constexpr long kEveryUs = k32 ? 200 : 20;
   long wrong = 0, calls = 0;
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(15);
   {
@@ -368,7 +373,7 @@ TEST(CygSignals, HandlersCallingMockedFunctionsFindTheirOwnCall) {
     REGISTER(CygNoDebug).DefaultReturn(-1);
     REGISTER(Cyg::Doubled).DefaultReturn(-2);
     REGISTER(CygNoDebugTimes100).DefaultReturn(-2);
-    itimerval every = {{0, 20}, {0, 20}};
+    itimerval every = {{0, kEveryUs}, {0, kEveryUs}};
     ASSERT_EQ(setitimer(ITIMER_REAL, &every, nullptr), 0);
     auto enough = [] {
       const long handled = g_handled.load(std::memory_order_acquire);
@@ -376,7 +381,7 @@ TEST(CygSignals, HandlersCallingMockedFunctionsFindTheirOwnCall) {
              handled - g_handler_real.load(std::memory_order_relaxed) >= kMocked;
     };
     while (!enough() && std::chrono::steady_clock::now() < until) {
-      for (int i = 0; i < 200; ++i) {
+      for (int i = 0; i < 20; ++i) {
         if (Cyg::Add(2, 3) != -1) ++wrong;
         if (CygNoDebug(1, 2) != -1) ++wrong;
         calls += 2;
