@@ -29,6 +29,7 @@
 #include <string>
 
 #include "MockItNow/internal/platform.h"
+#include "MockItNow/src/session_internal.h"  // WaitUntil
 
 namespace MockItNow {
 namespace internal {
@@ -47,6 +48,24 @@ int HoldSignal() {
     return n > 0 && n <= SIGRTMAX ? n : SIGRTMAX - 2;
   }();
   return sig;
+}
+
+// Every refusal reads "<why>, ...; nothing was changed. <remedy>".
+std::string Refusal(const std::string& why, const char* remedy) {
+  return why + ", which MockItNow needs to hold every other thread while it rewrites "
+               "the function's pad of several NOPs; nothing was changed. " + remedy;
+}
+constexpr char kOtherSignal[] =
+    "Set MOCKITNOW_HOLD_SIGNAL to a signal the program does not use";
+constexpr char kBlockingThread[] =
+    "Register before that thread starts, let it take the signal (MOCKITNOW_HOLD_SIGNAL "
+    "picks another), or build the code under test so its pad is one instruction (clang "
+    "on x86-64) or with -pg -mfentry";
+
+bool InList(const int* list, int n, int tid) {
+  for (int i = 0; i < n; ++i)
+    if (list[i] == tid) return true;
+  return false;
 }
 
 void OnHold(int, siginfo_t* info, void* ucontext) {
@@ -78,10 +97,8 @@ bool InstallHandler(std::string* error) {
     if (sigaction(HoldSignal(), nullptr, &now) == 0 && (now.sa_flags & SA_SIGINFO) &&
         now.sa_sigaction == &OnHold)
       return true;
-    *error = "signal " + std::to_string(HoldSignal()) +
-             " has another handler now, and MockItNow sends it to hold every other "
-             "thread while it rewrites the function's pad of several NOPs; nothing was "
-             "changed. Set MOCKITNOW_HOLD_SIGNAL to a signal the program does not use";
+    *error = Refusal("signal " + std::to_string(HoldSignal()) + " has another handler now",
+                     kOtherSignal);
     return false;
   }
   struct sigaction before = {};
@@ -89,11 +106,9 @@ bool InstallHandler(std::string* error) {
       ((before.sa_flags & SA_SIGINFO) ? before.sa_sigaction != nullptr
                                       : (before.sa_handler != SIG_DFL &&
                                          before.sa_handler != SIG_IGN))) {
-    *error = "signal " + std::to_string(HoldSignal()) +
-             " already has a handler in this program, and MockItNow needs it to hold "
-             "every other thread while it rewrites the function's pad of several NOPs; "
-             "nothing was changed. Set MOCKITNOW_HOLD_SIGNAL to a signal the program "
-             "does not use";
+    *error = Refusal("signal " + std::to_string(HoldSignal()) +
+                         " already has a handler in this program",
+                     kOtherSignal);
     return false;
   }
   struct sigaction sa = {};
@@ -183,14 +198,6 @@ std::chrono::milliseconds HoldTimeout() {
   return std::chrono::milliseconds(ms > 0 ? ms : 2000);
 }
 
-template <class Pred>
-bool SpinUntil(Pred done, std::chrono::steady_clock::time_point until) {
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    sched_yield();
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -226,14 +233,10 @@ bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* 
           break;
         }
         if (std::chrono::steady_clock::now() > until) {
-          *error = "thread " + std::to_string(tids[i]) + " (" + name +
-                   ") blocks signal " + std::to_string(HoldSignal()) +
-                   " and keeps running; MockItNow sends that signal to hold every "
-                   "other thread while it rewrites the function's pad of several NOPs, "
-                   "so nothing was changed. Register before that thread starts, let it "
-                   "take the signal (MOCKITNOW_HOLD_SIGNAL picks another), or build the "
-                   "code under test so its pad is one instruction (clang on x86-64) or "
-                   "with -pg -mfentry";
+          *error = Refusal("thread " + std::to_string(tids[i]) + " (" + name +
+                               ") blocks signal " + std::to_string(HoldSignal()) +
+                               " and keeps running",
+                           kBlockingThread);
           return false;
         }
         sched_yield();
@@ -260,16 +263,14 @@ bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* 
   for (;;) {
     int more = 0;
     for (int i = 0; i < count; ++i) {
-      bool already = false;
-      for (int j = 0; j < n_sent && !already; ++j) already = sent[j] == tids[i];
-      if (already || n_sent == kMax) continue;
+      if (InList(sent, n_sent, tids[i]) || n_sent == kMax) continue;
       if (Send(tids[i], round)) {  // else ESRCH: the thread has exited
         sent[n_sent++] = tids[i];
         ++more;
       }
     }
     const int expected = n_sent;
-    if (!SpinUntil([&] { return g_arrived.load(std::memory_order_acquire) >= expected; },
+    if (!WaitUntil([&] { return g_arrived.load(std::memory_order_acquire) >= expected; },
                    until)) {
       held = false;
       break;
@@ -282,11 +283,8 @@ bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* 
     }
     // The threads left out above stay out.
     int kept = 0;
-    for (int i = 0; i < count; ++i) {
-      bool out = false;
-      for (int j = 0; j < n_skipped && !out; ++j) out = skipped[j] == tids[i];
-      if (!out) tids[kept++] = tids[i];
-    }
+    for (int i = 0; i < count; ++i)
+      if (!InList(skipped, n_skipped, tids[i])) tids[kept++] = tids[i];
     count = kept;
   }
   bool ok = false;
@@ -295,7 +293,7 @@ bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* 
   g_released.store(round, std::memory_order_release);
   // Wait for the held threads to leave, so that the next round's counters
   // start from zero (bounded: a thread that cannot run is not waited for).
-  SpinUntil([&] { return g_left.load(std::memory_order_acquire) >= arrived; },
+  WaitUntil([&] { return g_left.load(std::memory_order_acquire) >= arrived; },
             std::chrono::steady_clock::now() + timeout);
   if (!held) {
     // Why, now that nothing is held: a thread that blocks the signal (its
@@ -305,21 +303,17 @@ bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* 
       std::string name;
       char state;
       if (BlocksSignal(sent[i], HoldSignal(), &name, &state)) {
-        *error = "thread " + std::to_string(sent[i]) + " (" + name + ") blocks signal " +
-                 std::to_string(HoldSignal()) +
-                 ", which MockItNow sends to hold every other thread while it rewrites "
-                 "the function's pad of several NOPs; nothing was changed. Register "
-                 "before that thread starts, let it take the signal "
-                 "(MOCKITNOW_HOLD_SIGNAL picks another), or build the code under test "
-                 "so its pad is one instruction (clang on x86-64) or with -pg -mfentry";
+        *error = Refusal("thread " + std::to_string(sent[i]) + " (" + name +
+                             ") blocks signal " + std::to_string(HoldSignal()),
+                         kBlockingThread);
         return false;
       }
     }
-    *error = std::to_string(n_sent - arrived) + " of " + std::to_string(n_sent) +
-             " other threads did not stop within " + std::to_string(timeout.count()) +
-             " ms (signal " + std::to_string(HoldSignal()) +
-             "), which MockItNow needs while it rewrites the function's pad of several "
-             "NOPs (MOCKITNOW_HOLD_TIMEOUT_MS sets the wait); nothing was changed";
+    *error = Refusal(std::to_string(n_sent - arrived) + " of " + std::to_string(n_sent) +
+                         " other threads did not stop within " +
+                         std::to_string(timeout.count()) + " ms (signal " +
+                         std::to_string(HoldSignal()) + ")",
+                     "MOCKITNOW_HOLD_TIMEOUT_MS sets the wait");
     return false;
   }
   return ok;
