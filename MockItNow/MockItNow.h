@@ -38,6 +38,7 @@
 #endif
 #endif
 
+#include "MockItNow/Matchers.h"
 #include "MockItNow/Mocker.h"
 #include "MockItNow/Reporter.h"
 

@@ -232,7 +232,7 @@ class TypedCallHandle : public CallHandle {
 
 // Returned by Register: sets what unexpected calls of the function do.
 // (Templates on F also take F's calling convention, defaulted, only so that it
-// is mangled: see internal/callconv.h.)
+// is mangled: see internal/fn_traits.h.)
 //
 //   REGISTER(Clock::Now).DefaultReturn(1000);   // any call returns 1000
 //   REGISTER(Log::Write).DefaultCallOriginal();  // calls run for real
@@ -240,7 +240,7 @@ template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
 class Registered {
  public:
   using Tr = internal::FnTraits<F>;
-  using E = typename Tr::T::E;
+  using E = typename Tr::TrampolineT::Expectation;
   Registered(internal::Registration* reg) : reg_(reg) {}
 
   template <class V>
@@ -300,13 +300,13 @@ class Registered {
 template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
 class Spy {
  public:
-  using E = typename internal::FnTraits<F>::T::E;
+  using E = typename internal::FnTraits<F>::TrampolineT::Expectation;
   explicit Spy(E* e) : e_(e) {}
   std::size_t CallCount() const { return e_->captured().size(); }
   // Argument I (0-based, `this` not counted) of call `call` (0-based).
   template <std::size_t I>
   const auto& Arg(std::size_t call) const {
-    const auto& stored = std::get<I + E::kSelf>(e_->captured().at(call));
+    const auto& stored = std::get<I + E::kThisSlot>(e_->captured().at(call));
     static_assert(!std::is_same_v<std::decay_t<decltype(stored)>, std::monostate>,
                   "MockItNow: this argument type cannot be copied, so spies do not keep it");
     if (!stored) throw UsageError(
@@ -316,7 +316,7 @@ class Spy {
   }
   // The object a member function was called on.
   const void* Object(std::size_t call) const {
-    static_assert(E::kSelf == 1, "MockItNow: Object() is for member functions");
+    static_assert(E::kThisSlot == 1, "MockItNow: Object() is for member functions");
     return *std::get<0>(e_->captured().at(call));
   }
 
@@ -328,7 +328,7 @@ namespace internal {
 template <class F>
 struct HandlesOf<F, true> {
   using Registered = ::MockItNow::Registered<F>;
-  using Expectation = typename FnTraits<F>::T::E&;
+  using Expectation = typename FnTraits<F>::TrampolineT::Expectation&;
   using Spy = ::MockItNow::Spy<F>;
 };
 }  // namespace internal
@@ -423,7 +423,7 @@ class Mocker {
     if constexpr (!internal::FnTraits<F>::kSupported) {
       return {};
     } else {
-      using E = typename internal::FnTraits<F>::T::E;
+      using E = typename internal::FnTraits<F>::TrampolineT::Expectation;
       internal::Registration* reg = Reuse(fn, name, file, line);
       auto e = std::make_unique<E>(reg);
       E* raw = e.get();

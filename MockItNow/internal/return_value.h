@@ -1,0 +1,230 @@
+// Values given to Return, SetArg and Out, and what a call returns: which
+// values a return type takes, where a returned value or reference is held,
+// and the checks that refuse a value that would change on the way (2.9 into
+// an int, -1 into an unsigned), including values that come type-erased.
+// Users must not use this header directly.
+#ifndef MOCKITNOW_INTERNAL_RETURN_VALUE_H_
+#define MOCKITNOW_INTERNAL_RETURN_VALUE_H_
+
+#include <any>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "MockItNow/internal/printer.h"
+#include "MockItNow/internal/values.h"
+
+namespace MockItNow {
+namespace internal {
+
+// Whether a value of type V can be what a function returning R returns:
+// R built from V, or (R a reference) bound to V's object. The pointee of an
+// opaque pointer or reference is only asked about when it is complete.
+template <class R, class V>
+constexpr bool Returnable() {
+  using T = std::remove_cv_t<std::remove_reference_t<R>>;
+  using U = std::remove_reference_t<V>;
+  if constexpr (std::is_reference_v<R> && std::is_lvalue_reference_v<V> &&
+                std::is_convertible_v<U*, std::remove_reference_t<R>*>) {
+    return true;
+  } else if constexpr (IsComplete<T>::value) {
+    return std::is_constructible_v<T, V&&>;
+  } else {
+    return std::is_convertible_v<V&&, T>;
+  }
+}
+template <class R, class V>
+constexpr void CheckReturnable() {
+  static_assert(Returnable<R, V>(),
+                "MockItNow: the value given to EXPECT_RETURN, Return or DefaultReturn "
+                "cannot be converted to the function's return type (R in this "
+                "error's context; V is the value's type): give a value of that type");
+}
+
+template <class R>
+struct ReturnHolder {
+  using Stored = std::remove_cv_t<R>;
+  template <class V>
+  void Set(V&& v) {
+    value.reset();
+    value.emplace(std::forward<V>(v));
+    taken = false;
+  }
+  bool Has() const { return value.has_value(); }
+  std::optional<Stored> value;
+  bool taken = false;
+};
+
+template <class T>
+struct ReturnHolder<T&> {
+  template <class V>
+  void Set(V&& v) {
+    using U = std::remove_reference_t<V>;
+    if constexpr (std::is_lvalue_reference_v<V> &&
+                  std::is_convertible_v<U*, T*>) {
+      ptr = &v;  // an lvalue: return a reference to the caller's object
+    } else if constexpr (std::is_constructible_v<std::remove_cv_t<T>, V&&>) {
+      owned = std::make_shared<std::remove_cv_t<T>>(std::forward<V>(v));
+      ptr = owned.get();  // a temporary: keep a copy for the Mocker's life
+    } else {
+      static_assert(std::is_lvalue_reference_v<V>,
+                    "MockItNow: the value cannot be bound to the returned reference");
+    }
+  }
+  bool Has() const { return ptr != nullptr; }
+  T* ptr = nullptr;
+  std::shared_ptr<std::remove_cv_t<T>> owned;
+};
+
+template <>
+struct ReturnHolder<void> {
+  bool Has() const { return false; }
+};
+
+// Whether converting the arithmetic value v to T is defined at all: floating
+// into floating within T's range (or infinite); floating into integer when
+// the truncated value is in T's range (NaN never). The bounds are exact in V
+// (T's lowest is 0 or -2^digits, and 2^digits), so no conversion of an
+// out-of-range value happens here. Integer sources always convert.
+template <class T, class V>
+bool ConversionDefined(const V& v) {
+  if constexpr (std::is_floating_point_v<V> && std::is_floating_point_v<T>) {
+    return !(std::fabs(v) > static_cast<V>(std::numeric_limits<T>::max())) || std::isinf(v);
+  } else if constexpr (std::is_floating_point_v<V> && std::is_arithmetic_v<T> &&
+                       !std::is_same_v<T, bool>) {
+    return std::trunc(v) >= static_cast<V>(std::numeric_limits<T>::lowest()) &&
+           v < std::ldexp(V(1), std::numeric_limits<T>::digits);
+  } else {
+    (void)v;
+    return true;
+  }
+}
+
+// Whether the arithmetic value v keeps its value as a T, so that a value given
+// to EXPECT_RETURN, Return or SetOut is never silently changed (5000000000LL
+// into an int, 2.9 into an int, -1 into an unsigned). Rounding between
+// floating types is not a loss (0.1 into a float); overflowing to infinity is.
+// Non-arithmetic types are not judged here (their constructors decide).
+template <class T, class V>
+bool KeepsValue(const V& v) {
+  if constexpr (!std::is_arithmetic_v<T> || !std::is_arithmetic_v<V> ||
+                std::is_same_v<T, V> || std::is_same_v<V, bool>) {
+    (void)v;
+    return true;
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return v == V(0) || v == V(1);
+  } else if constexpr (std::is_floating_point_v<T> && std::is_floating_point_v<V>) {
+    return ConversionDefined<T>(v) || sizeof(T) >= sizeof(V);  // rounding is no loss
+  } else if constexpr (std::is_floating_point_v<V>) {  // floating into integer
+    return std::trunc(v) == v && ConversionDefined<T>(v);
+  } else if constexpr (std::is_floating_point_v<T>) {  // integer into floating
+    const T t = static_cast<T>(v);
+    return t >= static_cast<T>(std::numeric_limits<V>::lowest()) &&
+           t < std::ldexp(T(1), std::numeric_limits<V>::digits) && static_cast<V>(t) == v;
+  } else {  // integer into integer
+    const T t = static_cast<T>(v);
+    return static_cast<V>(t) == v && (v < V(0)) == (t < T(0));
+  }
+}
+
+// The sentence a lossy value gets: "the value 2.9 (double) would become 2 as
+// int"; `target` says what has that type.
+template <class T, class V>
+std::string LossText(const V& v, const std::string& target) {
+  if constexpr (!std::is_arithmetic_v<T> || !std::is_arithmetic_v<V>) {
+    (void)v;
+    (void)target;
+    return std::string();  // not judged: KeepsValue is true for such pairs
+  } else {
+    const bool defined = ConversionDefined<T>(v);  // else there is no value to show
+    return "the value " + PrintValue(v) + " (" + TypeName<V>() + ") " +
+           (defined ? "would become " + PrintValue(static_cast<T>(v)) + " as "
+                    : std::string("does not fit in ")) +
+           TypeName<T>() + ", " + target +
+           ": give a value of that type (a cast says the change is meant)";
+  }
+}
+
+// Tries to read an arithmetic value of any common type out of `a` as T. A
+// value that T cannot hold unchanged is refused with `*loss` set (the caller
+// reports it, naming what receives it as `target`).
+template <class T>
+bool AnyToArithmetic(const std::any& a, T* out, std::string* loss = nullptr,
+                     const std::string& target = std::string()) {
+  if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+#define MOCKITNOW_TRY_(U)                                            \
+  if (auto* p = std::any_cast<U>(&a)) {                              \
+    if constexpr (std::is_arithmetic_v<T>) {                         \
+      if (loss && !KeepsValue<T>(*p)) {                              \
+        *loss = LossText<T>(*p, target);                             \
+        return false;                                                \
+      }                                                              \
+    }                                                                \
+    *out = static_cast<T>(*p);                                       \
+    return true;                                                     \
+  }
+    MOCKITNOW_TRY_(int)
+    MOCKITNOW_TRY_(unsigned)
+    MOCKITNOW_TRY_(long)
+    MOCKITNOW_TRY_(unsigned long)
+    MOCKITNOW_TRY_(long long)
+    MOCKITNOW_TRY_(unsigned long long)
+    MOCKITNOW_TRY_(double)
+    MOCKITNOW_TRY_(float)
+    MOCKITNOW_TRY_(bool)
+    MOCKITNOW_TRY_(char)
+#undef MOCKITNOW_TRY_
+  }
+  (void)a;
+  (void)out;
+  return false;
+}
+
+
+// What is wrong with giving v where a T is wanted: empty when v keeps its
+// value as a T, else the sentence LossText makes. Every place that takes a
+// value (Return, EXPECT_RETURN, SetArg, SetOut, Out) refuses it with this.
+template <class T, class V>
+std::string LossOf(const V& v, const std::string& target) {
+  if (KeepsValue<T>(v)) return std::string();
+  return LossText<T>(v, target);
+}
+
+// Reads a value of type V out of a type-erased one, as the untyped handle
+// (LAST_CALL(), Out slots) gives it: V itself, a C string for a type built
+// from one, or an arithmetic value that V holds unchanged. `take` receives
+// the V. False when none fits; `*loss` is then set if an arithmetic value
+// would have changed (what receives it is `target`).
+template <class V, class Take>
+bool ConvertErased(const std::any& value, const std::string& target, std::string* loss,
+                   Take&& take) {
+  if (auto* p = std::any_cast<V>(&value)) {
+    take(*p);
+    return true;
+  }
+  if constexpr (std::is_constructible_v<V, const char*>) {
+    if (auto* p = std::any_cast<const char*>(&value)) {
+      take(V(*p));
+      return true;
+    }
+  }
+  if constexpr (std::is_default_constructible_v<V>) {
+    V converted{};
+    if (AnyToArithmetic<V>(value, &converted, loss, target)) {
+      take(converted);
+      return true;
+    }
+  }
+  (void)target;
+  (void)loss;
+  return false;
+}
+
+}  // namespace internal
+}  // namespace MockItNow
+
+#endif  // MOCKITNOW_INTERNAL_RETURN_VALUE_H_
