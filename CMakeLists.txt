@@ -35,8 +35,10 @@ include(MockItNowGoogleTest)  # mockitnow_find_gtest(), also for projects that a
 # The library's own sources, one responsibility each (MockItNow/src).
 set(MOCKITNOW_CORE_SOURCES
   MockItNow/src/dispatch.cpp      # the thunks' dispatcher and its thread-safe state
-  MockItNow/src/registration.cpp  # REGISTER's checks and the lookup table
-  MockItNow/src/expectations.cpp  # which expectation a call meets; every failure text
+  MockItNow/src/registration.cpp  # REGISTER's checks, a session's start and end
+  MockItNow/src/site_table.cpp    # the dispatcher's lookup table
+  MockItNow/src/expectations.cpp  # which expectation a call meets, the verdict if none
+  MockItNow/src/messages.cpp      # the text of every failure
   MockItNow/src/mocker.cpp        # the Mocker, RECORD/REPLAY, record scopes
   MockItNow/src/names.cpp         # demangled names and printed values
   MockItNow/src/symbol.cpp        # REGISTER_SYMBOL: functions found by name

@@ -191,6 +191,11 @@ foreach(t IN LISTS MOCKITNOW_TESTS)
   mockitnow_add_gtest(test_${t} SOURCES test_${t}.cpp ${MOCKITNOW_SRCS_${t}}
                       LIBS ${_libs} ${MOCKITNOW_LIBS_${t}})
 endforeach()
+# Our headers give users no warnings at -Wall -Wextra: the direct API's test,
+# which instantiates every verb over many signatures, is built with -Werror
+# on every leg (test_hc_abi does the same for the ABI corpus, up to 20
+# parameters).
+target_compile_options(test_direct_api PRIVATE -Werror)
 # 1: MockItNow looks for inlined copies (it has libdw for this target).
 target_compile_definitions(test_inlined PRIVATE
   MOCKITNOW_TEST_HAS_LIBDW=$<BOOL:${MOCKITNOW_HAS_LIBDW}>)

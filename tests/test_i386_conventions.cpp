@@ -381,7 +381,9 @@ TEST(I386Conv_RawAbi, RealMockedAndCalledThroughEntriesAgree) {
         r = c.call();
         EXPECT_EQ(r.eax, c.mocked) << "mocked";
         EXPECT_EQ(r.popped, c.popped) << "mocked";
-        if (c.mocked == U(&g_big)) EXPECT_EQ(g_big, (Big{7, 7, 7})) << "mocked sret";
+        if (c.mocked == U(&g_big)) {
+          EXPECT_EQ(g_big, (Big{7, 7, 7})) << "mocked sret";
+        }
       }
       EXPECT_TRUE(failures.failures.empty()) << failures.All();
     }

@@ -137,6 +137,29 @@ TEST(RecordReplay, TimesRepeatsARecordedCall) {
   REPLAY { EXPECT_EQ(Callers::SumOfAdds(4), 4); }
 }
 
+// The record handle has the direct API's cardinality verbs, AtMost among
+// them: AtLeast(2).AtMost(3) takes 2 or 3 calls, and says so otherwise.
+TEST(RecordReplay, AtLeastAndAtMostBoundARecordedCall) {
+  CollectFailures c;
+  for (int calls : {2, 3}) {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    RECORD { EXPECT_RETURN(Basics::Add(0, 0), 1).IgnoreArgs().AtLeast(2).AtMost(3); }
+    REPLAY { EXPECT_EQ(Callers::SumOfAdds(calls), calls); }
+  }
+  EXPECT_TRUE(c.failures.empty()) << c.All();
+  for (int calls : {1, 4}) {
+    MockItNow::Mocker mocker;
+    REGISTER(Basics::Add);
+    RECORD { EXPECT_RETURN(Basics::Add(0, 0), 1).IgnoreArgs().AtMost(3).AtLeast(2); }
+    REPLAY { Callers::SumOfAdds(calls); }
+  }
+  ASSERT_EQ(c.failures.size(), 2u) << c.All();
+  EXPECT_EQ(c.failures[0].kind, Kind::kMissingCall) << c.All();
+  EXPECT_NE(c.failures[0].message.find("expected at least 2"), std::string::npos) << c.All();
+  EXPECT_EQ(c.failures[1].kind, Kind::kTooManyCalls) << c.All();
+}
+
 TEST(RecordReplay, UnorderedModeAcceptsAnyOrder) {
   MockItNow::Mocker mocker;
   mocker.SetOrdered(false);

@@ -87,7 +87,10 @@ TEST(ReturnsIntegers, AllWidthsThroughACompiledCaller) {
     EXPECT_RETURN(Ret::I64(), -(std::int64_t{1} << 40));
     EXPECT_RETURN(Ret::U64(), std::uint64_t{1} << 41);
   }
-  const long expected = -1 + 255 - 1 + 65535 - 1 + 0xffffffffL - (1L << 40) + (1L << 41);
+  // As SumOfInts adds them: each converted to long (32 bits on i386).
+  const long expected = -1 + 255 - 1 + 65535 - 1 + static_cast<long>(0xffffffffu) +
+                        static_cast<long>(-(std::int64_t{1} << 40)) +
+                        static_cast<long>(std::int64_t{1} << 41);
   REPLAY { EXPECT_EQ(RetCallers::SumOfInts(), expected); }
 }
 

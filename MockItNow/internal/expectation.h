@@ -58,8 +58,9 @@ class TypedExpectation
     static_assert(!std::is_void_v<R>, "MockItNow: Return() on a void function");
     if constexpr (!std::is_void_v<R>) {
       CheckReturnable<R, V>();
-      if (!KeepsValue<Decay<R>>(v)) {
-        Usage("Return(): " + LossText<Decay<R>>(v, "the return type of " + reg_->name));
+      const std::string loss = LossOf<Decay<R>>(v, "the return type of " + reg_->name);
+      if (!loss.empty()) {
+        Usage("Return(): " + loss);
         return *this;
       }
       if constexpr (Returnable<R, V>()) ret_.Set(std::forward<V>(v));
@@ -97,39 +98,34 @@ class TypedExpectation
   TypedExpectation& SetArg(V v) {
     if constexpr (kOutPointer<Param<I>> || kOutReference<Param<I>>) {
       using U = std::remove_cv_t<OutPointee<Param<I>>>;
-      if (!KeepsValue<U>(v)) {
-        Usage("SetArg<" + std::to_string(I) + ">: " +
-              LossText<U>(v, "what argument " + std::to_string(I) + " of " + reg_->name +
-                                 " receives"));
+      const std::string loss = LossOf<U>(
+          v, "what argument " + std::to_string(I) + " of " + reg_->name + " receives");
+      if (!loss.empty()) {
+        Usage("SetArg<" + std::to_string(I) + ">: " + loss);
         return *this;
       }
     }
     AddOut<I>(std::move(v));
     return *this;
   }
+  // How many calls match (internal::Cardinality).
   TypedExpectation& Times(unsigned n) {
-    this->min = this->max = n;
+    this->times.Exactly(n);
     return *this;
   }
-  // AtLeast(n): no upper bound; AtMost(n): zero calls are fine. Combined,
-  // AtLeast(a).AtMost(b) means a..b in either order.
   TypedExpectation& AtLeast(unsigned n) {
-    this->min = n;
-    if (!at_most_) this->max = ~0u;
-    at_least_ = true;
+    this->times.AtLeast(n);
     return *this;
   }
   TypedExpectation& AtMost(unsigned n) {
-    this->max = n;
-    if (!at_least_ || this->min > n) this->min = at_least_ ? n : 0;
-    at_most_ = true;
+    this->times.AtMost(n);
     return *this;
   }
   TypedExpectation& AnyNumber() {
-    this->min = 0;
-    this->max = ~0u;
+    this->times.AnyNumber();
     return *this;
   }
+
   // ----- ExpectationBase: actions -----
   void SetOutErased(std::size_t index, const std::any& value) override {
     if (!this->CheckIndex(index, "SetOut")) return;
@@ -392,7 +388,6 @@ class TypedExpectation
 
   std::vector<std::function<void(ArgsRef&)>> outs_;
   std::function<R(ArgsRef&)> invoke_;
-  bool at_least_ = false, at_most_ = false;
   internal::ReturnHolder<R> ret_;
 };
 

@@ -28,6 +28,7 @@
 #include <type_traits>
 #include <typeinfo>
 
+#include "MockItNow/internal/core.h"
 #include "MockItNow/internal/printer.h"
 
 namespace MockItNow {
@@ -127,15 +128,8 @@ MOCKITNOW_FOR_EACH_CALLCONV_(MOCKITNOW_FREE_TRAITS_ALL_)
 #undef MOCKITNOW_FREE_TRAITS_ALL_
 #undef MOCKITNOW_FREE_TRAITS_
 
-// Variadic functions cannot be mocked (clang drops fastcall/stdcall on them).
-template <class R, class... A>
-struct FnTraits<R (*)(A..., ...)> : FnTraits<void> {
-  static constexpr bool kVariadic = true;
-};
-template <class R, class... A>
-struct FnTraits<R (*)(A..., ...) noexcept> : FnTraits<void> {
-  static constexpr bool kVariadic = true;
-};
+// Variadic functions match no specialisation: kSupported is false for them
+// (Unmockable says why in words).
 
 #define MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, QUALS, CONSTNESS, IS_CONST,    \
                                  IS_NOEXCEPT)                                \

@@ -149,6 +149,15 @@ std::string LossText(const V& v, const std::string& target) {
   }
 }
 
+// What is wrong with giving v where a T is wanted: empty when v keeps its
+// value as a T, else the sentence LossText makes. Every place that takes a
+// value (Return, EXPECT_RETURN, SetArg, SetOut, Out) refuses it with this.
+template <class T, class V>
+std::string LossOf(const V& v, const std::string& target) {
+  if (KeepsValue<T>(v)) return std::string();
+  return LossText<T>(v, target);
+}
+
 // Tries to read an arithmetic value of any common type out of `a` as T. A
 // value that T cannot hold unchanged is refused with `*loss` set (the caller
 // reports it, naming what receives it as `target`).
@@ -159,10 +168,8 @@ bool AnyToArithmetic(const std::any& a, T* out, std::string* loss = nullptr,
 #define MOCKITNOW_TRY_(U)                                            \
   if (auto* p = std::any_cast<U>(&a)) {                              \
     if constexpr (std::is_arithmetic_v<T>) {                         \
-      if (loss && !KeepsValue<T>(*p)) {                              \
-        *loss = LossText<T>(*p, target);                             \
+      if (loss && !(*loss = LossOf<T>(*p, target)).empty())          \
         return false;                                                \
-      }                                                              \
     }                                                                \
     *out = static_cast<T>(*p);                                       \
     return true;                                                     \
@@ -184,15 +191,6 @@ bool AnyToArithmetic(const std::any& a, T* out, std::string* loss = nullptr,
   return false;
 }
 
-
-// What is wrong with giving v where a T is wanted: empty when v keeps its
-// value as a T, else the sentence LossText makes. Every place that takes a
-// value (Return, EXPECT_RETURN, SetArg, SetOut, Out) refuses it with this.
-template <class T, class V>
-std::string LossOf(const V& v, const std::string& target) {
-  if (KeepsValue<T>(v)) return std::string();
-  return LossText<T>(v, target);
-}
 
 // Reads a value of type V out of a type-erased one, as the untyped handle
 // (LAST_CALL(), Out slots) gives it: V itself, a C string for a type built

@@ -37,9 +37,8 @@ struct Trampoline : ConvEntry<C, Trampoline<C, IsMember, R, P...>, R, P...> {
     GuardScope guard;
     typename Expectation::ArgsRef args(p...);
     Session* s = reg->session;
-    std::unique_lock<std::recursive_mutex> lock(s->mutex, std::defer_lock);
-    if (s->intercept_all_threads) lock.lock();
-    if (s->phase == Phase::kRecord) {
+    auto lock = s->LockForCall();
+    if (s->phase() == Phase::kRecord) {
       auto e = std::make_unique<Expectation>(reg);
       Expectation* raw = e.get();
       s->AddRecorded(std::move(e));  // first: it gives the call its location
@@ -63,9 +62,8 @@ struct Trampoline : ConvEntry<C, Trampoline<C, IsMember, R, P...>, R, P...> {
     try {
       GuardScope guard;
       Session* s = reg->session;
-      std::unique_lock<std::recursive_mutex> lock(s->mutex, std::defer_lock);
-      if (s->intercept_all_threads) lock.lock();
-      if (s->phase == Phase::kRecord) {
+      auto lock = s->LockForCall();
+      if (s->phase() == Phase::kRecord) {
         auto e = std::make_unique<Expectation>(reg);
         e->MarkArgsUnknown();
         s->AddRecorded(std::move(e));

@@ -106,7 +106,6 @@ void FilterRemove(const void* site) {
 
 void SetAllThreadsSession(Session* s, bool on) {
   if (on) {
-    s->shared = true;
     g_all_threads_session.store(s);
   } else {
     g_all_threads_session.compare_exchange_strong(s, nullptr);

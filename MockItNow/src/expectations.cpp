@@ -1,7 +1,6 @@
-// Choosing the expectation a call meets (Select), with the text of every
-// failure a call can cause, and verifying at the end that none is left
-// unmet.
-#include <sstream>
+// Choosing the expectation a call meets (Select), the verdict when none
+// does (its texts are in messages.cpp), and verifying at the end that none
+// is left unmet.
 
 #include "MockItNow/MockItNow.h"
 #include "MockItNow/src/session_internal.h"
@@ -40,8 +39,8 @@ void Session::AddRecorded(std::unique_ptr<ExpectationBase> e) {
     e->set_loc(st->loc);
     st->last = e.get();
   } else {
-    e->set_loc(phase_loc);
-    e->record_index = ++record_counter;
+    e->set_loc(phase_loc_);
+    e->record_index = ++record_counter_;
   }
   last_recorded_ = e.get();
   sequence_.push_back(e.get());
@@ -63,143 +62,106 @@ ExpectationBase* Session::Default(Registration* reg) {
 
 ExpectationBase* Session::Select(Registration* reg, const void* args,
                                  std::string (*print_args)(const void*)) {
-  auto take = [](ExpectationBase* e) {
+  ExpectationBase* e = Match(reg, args);
+  if (!e) e = Default(reg);  // a default behaviour makes any call allowed
+  if (e) {
     ++e->count;
     return e;
-  };
-  if (phase == Phase::kReplay || phase == Phase::kDone || phase == Phase::kSetup) {
-    if (ordered) {
-      // The next call must be the first unsaturated expectation, or a later
-      // one if everything before it is already satisfied.
-      for (std::size_t i = cursor_; i < sequence_.size(); ++i) {
-        ExpectationBase* e = sequence_[i];
-        bool match = e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr);
-        if (match) {
-          cursor_ = i;
-          return take(e);
-        }
-        if (!e->Satisfied()) break;
-      }
-    } else {
-      // Saturated expectations never take a call again: skip that prefix, so
-      // replaying in (roughly) recorded order stays O(1) per call.
-      while (unordered_start_ < sequence_.size() && sequence_[unordered_start_]->Saturated())
-        ++unordered_start_;
-      for (std::size_t i = unordered_start_; i < sequence_.size(); ++i) {
-        ExpectationBase* e = sequence_[i];
-        if (e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr)) return take(e);
-      }
-    }
-    for (ExpectationBase* e : free_)
-      if (e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr)) return take(e);
   }
+  return Refuse(reg, args, print_args(args));
+}
 
-  // No expectation takes the call. A default behaviour makes it allowed.
-  if (ExpectationBase* d = Default(reg)) return take(d);
+ExpectationBase* Session::Match(Registration* reg, const void* args) {
+  if (phase_ == Phase::kRecord) return nullptr;
+  auto takes = [&](ExpectationBase* e) {
+    return e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr);
+  };
+  if (ordered_) {
+    // The next call must be the first unsaturated expectation, or a later
+    // one if everything before it is already satisfied.
+    for (std::size_t i = cursor_; i < sequence_.size(); ++i) {
+      if (takes(sequence_[i])) {
+        cursor_ = i;
+        return sequence_[i];
+      }
+      if (!sequence_[i]->Satisfied()) break;
+    }
+  } else {
+    // Saturated expectations never take a call again: skip that prefix, so
+    // replaying in (roughly) recorded order stays O(1) per call.
+    while (unordered_start_ < sequence_.size() && sequence_[unordered_start_]->Saturated())
+      ++unordered_start_;
+    for (std::size_t i = unordered_start_; i < sequence_.size(); ++i)
+      if (takes(sequence_[i])) return sequence_[i];
+  }
+  for (ExpectationBase* e : free_)
+    if (takes(e)) return e;
+  return nullptr;
+}
 
-  // Explain why, most specific first.
-  const std::string actual = print_args(args);
-  ExpectationBase* later_match = nullptr;
-  ExpectationBase* closest = nullptr;
-  std::string why;
-  bool any_for_fn = false;
+// No expectation takes the call: say why, most specific first. A call that
+// a later recorded call matches (ordered mode) is out of order; it is
+// counted there, so that it is not reported missing as well.
+ExpectationBase* Session::Refuse(Registration* reg, const void* args,
+                                 const std::string& actual) {
+  Miss miss = Explain(reg, args);
+  if (miss.later_match) {
+    ++miss.later_match->count;
+    Report(Failure::Kind::kWrongOrder, WrongOrderText(reg, actual, *miss.later_match, miss.pending),
+           miss.later_match->loc());
+    return miss.later_match;
+  }
+  if (miss.closest)
+    Report(Failure::Kind::kWrongArguments,
+           WrongArgumentsText(reg, actual, *miss.closest, miss.why), miss.closest->loc());
+  else if (miss.last)
+    Report(Failure::Kind::kTooManyCalls,
+           TooManyCallsText(reg, actual, miss.expected_calls, *miss.last), miss.last->loc());
+  else
+    Report(Failure::Kind::kUnexpectedCall, UnexpectedCallText(reg, actual), reg->loc);
+  return nullptr;
+}
+
+Session::Miss Session::Explain(Registration* reg, const void* args) const {
+  Miss miss;
   for (auto* list : {&sequence_, &free_}) {
     for (ExpectationBase* e : *list) {
       if (e->reg() != reg) continue;
-      any_for_fn = true;
+      miss.expected_calls += e->times.max();
+      miss.last = e;
       if (e->Saturated()) continue;
-      if (!later_match && e->Matches(args, nullptr)) later_match = e;
-      if (!closest) {
-        closest = e;
-        e->Matches(args, &why);
+      if (!miss.later_match && e->Matches(args, nullptr)) miss.later_match = e;
+      if (!miss.closest) {
+        miss.closest = e;
+        e->Matches(args, &miss.why);
       }
     }
   }
-  std::ostringstream m;
-  SourceLoc where = phase_loc.file.empty() ? loc : phase_loc;
-  Failure::Kind kind;
-  if (later_match) {
-    // Only possible in ordered mode: something earlier is still pending.
-    ExpectationBase* pending = nullptr;
-    for (std::size_t i = cursor_; i < sequence_.size(); ++i)
-      if (!sequence_[i]->Satisfied()) {
-        pending = sequence_[i];
-        break;
-      }
-    kind = Failure::Kind::kWrongOrder;
-    m << "Call out of order: " << reg->name << "\n"
-      << "    Arguments: " << actual << "\n"
-      << "  It was recorded at " << later_match->Where() << ", but this call was expected first:\n"
-      << "    " << (pending ? pending->reg()->name + " with " + pending->DescribeExpected() +
-                                  " recorded at " + pending->Where()
-                            : std::string("(none)"));
-    // Counted, so it is not reported missing as well; the pending call
-    // still is.
-    later_match->count++;
-    Report(kind, m.str(), later_match->loc());
-    return later_match;
+  if (miss.later_match) {
+    for (std::size_t i = cursor_; i < sequence_.size() && !miss.pending; ++i)
+      if (!sequence_[i]->Satisfied()) miss.pending = sequence_[i];
   }
-  if (closest) {
-    kind = Failure::Kind::kWrongArguments;
-    m << "Unexpected arguments in call to " << reg->name << "\n"
-      << "    Actual: " << actual << "\n"
-      << "  Expected: " << closest->DescribeExpected() << "  (recorded at "
-      << closest->Where() << ")\n"
-      << "  Mismatch: " << why;
-    where = closest->loc();
-  } else if (any_for_fn) {
-    kind = Failure::Kind::kTooManyCalls;
-    unsigned expected = 0;
-    ExpectationBase* last = nullptr;
-    for (auto* list : {&sequence_, &free_})
-      for (ExpectationBase* e : *list)
-        if (e->reg() == reg) {
-          expected += e->max;
-          last = e;
-        }
-    m << "Too many calls to " << reg->name << "\n"
-      << "  Arguments: " << actual << "\n"
-      << "  Expected " << expected << " call(s); this is call " << (expected + 1)
-      << " (last expectation recorded at " << last->Where() << ")";
-    where = last->loc();
-  } else {
-    kind = Failure::Kind::kUnexpectedCall;
-    m << "Unexpected call to " << reg->name << "\n"
-      << "  Arguments: " << actual << "\n"
-      << "  Nothing was recorded or expected for this function (registered at "
-      << Loc(reg->loc) << ")";
-    where = reg->loc;
-  }
-  Report(kind, m.str(), where);
-  return nullptr;
+  return miss;
 }
 
 void Session::Verify() {
   GuardScope guard;
-  if (verified) return;
-  verified = true;
+  if (verified_) return;
+  verified_ = true;
   for (auto& owned : owned_) {
     ExpectationBase* e = owned.get();
-    if (e->Satisfied()) continue;
-    std::ostringstream m;
-    m << "Missing call to " << e->reg()->name << "\n"
-      << "  Expected: " << e->DescribeExpected() << "  (recorded at " << e->Where() << ")\n"
-      << "  Called " << e->count << " time(s), expected "
-      << (e->min == e->max ? "" : "at least ") << e->min;
-    if (!e->reg()->inlined_hint.empty()) m << "\n  " << e->reg()->inlined_hint;
-    Report(Failure::Kind::kMissingCall, m.str(), e->loc());
+    if (!e->Satisfied()) Report(Failure::Kind::kMissingCall, MissingCallText(*e), e->loc());
   }
 }
 
 void Session::Report(Failure::Kind kind, const std::string& message,
                      const SourceLoc& where) {
-  ++failures;
   // Bounded: one message at most kMaxMessageBytes, one Mocker's failures at
   // most kMaxSessionBytes in all (then each keeps its first line), so that a
   // failing loop over huge values cannot flood the log (values themselves
   // are elided in the middle by the printer).
   std::string text = message;
-  if (reported_bytes >= kMaxSessionBytes) {
+  if (reported_bytes_ >= kMaxSessionBytes) {
     text = text.substr(0, text.find('\n')) +
            "\n  [details left out: this Mocker's failures passed " +
            std::to_string(kMaxSessionBytes) + " bytes of text]";
@@ -209,7 +171,7 @@ void Session::Report(Failure::Kind kind, const std::string& message,
     text += "\n  [message cut at " + std::to_string(kMaxMessageBytes) + " of " +
             std::to_string(total) + " bytes]";
   }
-  reported_bytes += text.size();
+  reported_bytes_ += text.size();
   GetReporter()->ReportFailure({kind, text, where.file, where.line});
 }
 

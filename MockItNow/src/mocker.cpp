@@ -11,43 +11,49 @@ namespace MockItNow {
 namespace internal {
 
 bool Session::EnterPhase(Phase p, const char* file, int line) {
-  if (phase == Phase::kRecord) {
+  if (phase_ == Phase::kRecord) {
     ReportUsage(p == Phase::kRecord
                     ? "MockItNow: a RECORD block inside the RECORD block started at " +
-                          phase_loc.file + ":" + std::to_string(phase_loc.line) +
+                          phase_loc_.file + ":" + std::to_string(phase_loc_.line) +
                           "; record every call in one block (its calls are recorded "
                           "in the outer block)"
                     : "MockItNow: a REPLAY block inside the RECORD block started at " +
-                          phase_loc.file + ":" + std::to_string(phase_loc.line) +
+                          phase_loc_.file + ":" + std::to_string(phase_loc_.line) +
                           "; end the RECORD block first (its calls are recorded, not "
                           "replayed)",
                 file, line);
     return false;
   }
   if (p == Phase::kRecord) {
-    if (phase == Phase::kReplay || phase == Phase::kDone) {
+    if (phase_ == Phase::kReplay || phase_ == Phase::kDone) {
       ReportUsage("MockItNow: RECORD after REPLAY; record every call before the "
                   "REPLAY block (one Mocker per record/replay cycle)",
                   file, line);
     }
-    record_seen = true;
-    record_counter = 0;
+    record_seen_ = true;
+    record_counter_ = 0;
   } else if (p == Phase::kReplay) {
-    if (!record_seen) {
+    if (!record_seen_) {
       ReportUsage("MockItNow: REPLAY without a RECORD block before it; record the "
                   "expected calls first (an empty RECORD {} expects none)",
                   file, line);
     }
-    if (phase == Phase::kDone || replay_seen) {
+    if (phase_ == Phase::kDone || replay_seen_) {
       ReportUsage("MockItNow: a second REPLAY block; each Mocker replays once", file,
                   line);
     }
-    replay_seen = true;
+    replay_seen_ = true;
     cursor_ = 0;
   }
-  phase = p;
-  phase_loc = {file, line};
+  phase_ = p;
+  phase_loc_ = {file, line};
   return true;
+}
+
+void Session::SetInterceptAllThreads(bool all) {
+  intercept_all_threads_ = all;
+  if (all) shared_ = true;
+  SetAllThreadsSession(this, all);
 }
 
 void Session::LeavePhase(Phase p, bool unwinding) {
@@ -61,11 +67,11 @@ void Session::LeavePhase(Phase p, bool unwinding) {
                          "out-parameter from it (a function that is not registered, or a "
                          "parameter taken by value); Out() stands for a pointer or "
                          "non-const reference that the call writes through",
-                  phase_loc.file.c_str(), phase_loc.line);
+                  phase_loc_.file.c_str(), phase_loc_.line);
     }
-    phase = Phase::kSetup;
+    phase_ = Phase::kSetup;
   } else if (p == Phase::kReplay) {
-    phase = Phase::kDone;
+    phase_ = Phase::kDone;
     if (!unwinding) Verify();
   }
 }
@@ -163,7 +169,7 @@ CallHandle LastCall(const char* file, int line) {
 RecordScopeState* BeginRecordScope(const char* macro, const char* file, int line,
                                    const char* text) {
   Session& s = RequireSession(macro, file, line);
-  if (s.phase != Phase::kRecord) {
+  if (s.phase() != Phase::kRecord) {
     s.ReportUsage(std::string("MockItNow: ") + macro + "(" + text +
                       ") outside a RECORD block: it records an expected call, so "
                       "put it inside RECORD { ... }",
@@ -173,7 +179,6 @@ RecordScopeState* BeginRecordScope(const char* macro, const char* file, int line
   auto* st = new RecordScopeState;
   st->loc = {file, line};
   st->text = text;
-  st->abort_allowed = true;
   st->previous = TS().record_scope;
   TS().record_scope = st;
   return st;
@@ -216,7 +221,7 @@ Mocker::Mocker(const char* file, int line) {
   if (internal::LiveSession(ts)) {
     throw UsageError(std::string("MockItNow: a Mocker is created at ") + file + ":" +
                      std::to_string(line) + " while the one created at " +
-                     ts.session->loc.file + ":" + std::to_string(ts.session->loc.line) +
+                     ts.session->loc().file + ":" + std::to_string(ts.session->loc().line) +
                      " is still alive on this thread; one Mocker per test, destroyed "
                      "at the end of its scope");
   }
@@ -237,22 +242,22 @@ Mocker::~Mocker() {
   const bool foreign = s.owner != &ts;
   if (foreign) {
     s.ended.store(true, std::memory_order_release);
-    s.ReportUsage("MockItNow: the Mocker created at " + s.loc.file + ":" +
-                      std::to_string(s.loc.line) +
+    s.ReportUsage("MockItNow: the Mocker created at " + s.loc().file + ":" +
+                      std::to_string(s.loc().line) +
                       " is destroyed on another thread than the one that created it; a "
                       "Mocker must end on its own thread (at the end of its scope there). "
                       "Its mocks are removed and its memory is kept, not freed; calls on "
                       "the creating thread run the real functions from now on",
-                  s.loc.file.c_str(), s.loc.line);
+                  s.loc().file.c_str(), s.loc().line);
   }
   // No thread enters the session from here on; calls from other threads
   // inside its mocks finish first (or, if they do not in time, it is kept).
   const bool drained = s.Unpublish();
   if (!unwinding) {
-    if (s.record_seen && !s.replay_seen) {
+    if (s.RecordedButNotReplayed()) {
       s.ReportUsage("MockItNow: a RECORD block without a REPLAY block; the recorded "
                     "calls were never checked",
-                    s.loc.file.c_str(), s.loc.line);
+                    s.loc().file.c_str(), s.loc().line);
     }
     s.Verify();
     if (!foreign && ts.handoff_overflow) {
@@ -261,7 +266,7 @@ Mocker::~Mocker() {
                         "call mocked functions nested more than " +
                         std::to_string(internal::ThreadState::kHandoffs) +
                         " deep between the hook and the mock",
-                    s.loc.file.c_str(), s.loc.line);
+                    s.loc().file.c_str(), s.loc().line);
       ts.handoff_overflow = 0;
     }
   }
@@ -281,8 +286,7 @@ Mocker::~Mocker() {
 void Mocker::SetFastRedirect(bool fast) { internal::SetFast(s_.get(), fast); }
 
 void Mocker::InterceptAllThreads(bool all) {
-  s_->intercept_all_threads = all;
-  internal::SetAllThreadsSession(s_.get(), all);
+  s_->SetInterceptAllThreads(all);
 }
 
 Mocker* Mocker::Current() {

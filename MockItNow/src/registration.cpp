@@ -1,6 +1,7 @@
 // A session's registrations: checking what REGISTER was given (hook,
-// signature, folded or cloned code, inlined copies), the lookup table the
-// dispatcher reads, arming and disarming patchable pads, virtual members.
+// signature, folded or cloned code, inlined copies), arming and disarming
+// patchable pads, and a session's start and end. The table the dispatcher
+// looks registrations up in is site_table.cpp.
 #include <dlfcn.h>
 
 #include <atomic>
@@ -20,13 +21,6 @@ namespace internal {
 namespace {
 
 std::once_flag g_platform_once;
-
-std::size_t Hash(const void* p, std::size_t mask) {
-  auto v = reinterpret_cast<std::uintptr_t>(p);
-  v ^= v >> 17;
-  v *= static_cast<std::uintptr_t>(0x9E3779B97F4A7C15ull);
-  return (v >> 7) & mask;
-}
 
 // Where a function without a hook lives, when that is another module than
 // the one MockItNow is linked into: getenv is in libc.so.6, which is no code
@@ -96,7 +90,7 @@ void SetFast(const Session* s, bool on) {
 
 Session::Session(const char* file, int line) : owner(&TS()) {
   std::call_once(g_platform_once, [] { PlatformInit(); });
-  loc = {file ? file : "", line};
+  loc_ = {file ? file : "", line};
   tables_.push_back(std::make_unique<Table>(64));
   table_.store(tables_.back().get(), std::memory_order_release);
 }
@@ -108,7 +102,7 @@ Session::~Session() {
 
 bool Session::Unpublish() {
   SetAllThreadsSession(this, false);
-  if (!shared) return true;  // no other thread ever entered it
+  if (!shared_) return true;  // no other thread ever entered it
   const std::chrono::milliseconds timeout = EndTimeout();
   const auto until = std::chrono::steady_clock::now() + timeout;
   bool drained = WaitForPins(until);
@@ -128,14 +122,14 @@ bool Session::Unpublish() {
     }
   }
   if (busy.empty()) busy = "a call that had just found this Mocker";
-  ReportUsage("MockItNow: the Mocker created at " + Loc(loc) + " ends while " + busy +
+  ReportUsage("MockItNow: the Mocker created at " + Loc(loc_) + " ends while " + busy +
                   " on another thread did not return within " +
                   std::to_string(timeout.count()) +
                   " ms (a mock that blocks?). Its memory is kept, not freed, so those "
                   "calls finish safely; every new call runs the real function. Stop "
                   "the threads before the Mocker ends (MOCKITNOW_END_TIMEOUT_MS sets the "
                   "wait)",
-              loc.file.c_str(), loc.line);
+              loc_.file.c_str(), loc_.line);
   return false;
 }
 
@@ -158,43 +152,6 @@ void Session::Shutdown() {
     }
   }
   if (!regs_.empty()) ActiveAdd(-1);
-}
-
-void Session::Insert(const void* key, Registration* reg) {
-  // Puts k -> r in the first free slot of its probe sequence; the value is
-  // stored before the key, so a reader that sees the key sees its value.
-  auto place = [](Table* t, const void* k, Registration* r) {
-    for (std::size_t i = Hash(k, t->mask);; i = (i + 1) & t->mask) {
-      if (!t->slots[i].key.load(std::memory_order_relaxed)) {
-        t->slots[i].reg.store(r, std::memory_order_relaxed);
-        t->slots[i].key.store(k, std::memory_order_release);
-        ++t->used;
-        return;
-      }
-    }
-  };
-  Table* t = table_.load(std::memory_order_relaxed);
-  if ((t->used + 1) * 2 > t->mask + 1) {
-    // Grow into a new table, published whole; readers of the old one still
-    // find every key it had, and it is freed with the session.
-    auto grown = std::make_unique<Table>((t->mask + 1) * 2);
-    for (std::size_t i = 0; i <= t->mask; ++i)
-      if (const void* k = t->slots[i].key.load(std::memory_order_relaxed))
-        place(grown.get(), k, t->slots[i].reg.load(std::memory_order_relaxed));
-    t = grown.get();
-    tables_.push_back(std::move(grown));
-    table_.store(t, std::memory_order_release);
-  }
-  place(t, key, reg);
-}
-
-Registration* Session::Lookup(const void* site) const {
-  const Table* t = table_.load(std::memory_order_acquire);
-  for (std::size_t i = Hash(site, t->mask);; i = (i + 1) & t->mask) {
-    const void* k = t->slots[i].key.load(std::memory_order_acquire);
-    if (k == site) return t->slots[i].reg.load(std::memory_order_relaxed);
-    if (!k) return nullptr;
-  }
 }
 
 void Session::CloneEntered(const void* site) {
@@ -245,6 +202,61 @@ Registration* Session::Find(const void* fn) const {
   return Lookup(info.site);
 }
 
+namespace {
+
+// "Inventory::Reserve(int, std::string const&)": as written in REGISTER, or
+// from the symbol table, with the parameters of the signature.
+std::string RegistrationName(const void* fn, const std::string& what,
+                             const SignatureInfo& sig) {
+  std::string name = what;
+  if (name.empty()) {
+    Dl_info dl;
+    name = dladdr(fn, &dl) && dl.dli_sname ? Prettify(Demangle(dl.dli_sname))
+                                           : PrintPointer(fn);
+  }
+  return name + sig.pretty_params();
+}
+
+std::string At(const char* file, int line) {
+  return std::string(file) + ":" + std::to_string(line);
+}
+
+// A second REGISTER of code that is registered already: the same function
+// again (fine where `reuse`), or other code folded into it, which one mock
+// cannot tell apart.
+Registration* RegisteredAgain(Session& s, Registration* existing, const std::string& name,
+                              const std::string& what, const EntryInfo& info,
+                              const SignatureInfo& sig, const char* file, int line,
+                              bool reuse) {
+  if (*existing->signature != *sig.signature) {
+    throw UsageError("MockItNow: " + name + " at " + At(file, line) +
+                     " names the same code as " + existing->name + " registered at " +
+                     Loc(existing->loc) +
+                     " with a different signature (identical code folding, or a "
+                     "wrong cast?)");
+  }
+  CodeSymbol code;
+  if (!what.empty() && !existing->text.empty() &&
+      UnqualifiedName(what) != UnqualifiedName(existing->text) &&
+      LookupCodeSymbol(info.entry, &code) && !code.aliases.empty()) {
+    throw UsageError("MockItNow: " + name + " at " + At(file, line) +
+                     " is the same code as " + existing->name + " registered at " +
+                     Loc(existing->loc) +
+                     ": identical code folding (gcc -fipa-icf, or the linker's "
+                     "--icf) merged them, so one mock would answer for both. Build the "
+                     "code under test with -fno-ipa-icf (mockitnow_instrument adds it) "
+                     "and link the test without --icf");
+  }
+  if (!reuse) {
+    s.ReportUsage("MockItNow: " + name + " is registered twice: first at " +
+                      Loc(existing->loc) + "; the second REGISTER is ignored",
+                  file, line);
+  }
+  return existing;
+}
+
+}  // namespace
+
 Registration* Session::RegisterChecked(const void* fn, const char* text,
                                        SignatureInfo sig, const char* file, int line,
                                        const std::string& error, bool reuse) {
@@ -252,66 +264,25 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   std::string what = text ? text : "";
   if (!fn) {
     throw UsageError("MockItNow: cannot register " + (what.empty() ? "function" : what) +
-                     " at " + file + ":" + std::to_string(line) + ": " +
+                     " at " + At(file, line) + ": " +
                      (error.empty() ? "the function address is null" : error));
   }
-  std::string name = what;
-  if (name.empty()) {
-    Dl_info dl;
-    if (dladdr(fn, &dl) && dl.dli_sname) {
-      name = Prettify(Demangle(dl.dli_sname));
-    } else {
-      name = PrintPointer(fn);
-    }
-    name += sig.pretty_params();
-  } else {
-    name += sig.pretty_params();
-  }
+  const std::string name = RegistrationName(fn, what, sig);
+  const std::string cannot = "MockItNow: cannot mock " + name + " (registered at " +
+                             At(file, line) + "): ";
   EntryInfo info = DecodeEntry(fn);
-  if (!info.site) {
-    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
-                     std::to_string(line) + "): " + info.error +
-                     ForeignModuleHint(info.entry ? info.entry : fn));
-  }
+  if (!info.site)
+    throw UsageError(cannot + info.error + ForeignModuleHint(info.entry ? info.entry : fn));
   std::string refused = RefuseSignature(sig);
-  if (!refused.empty()) {
-    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
-                     std::to_string(line) + "): " + refused);
-  }
-  if (Registration* existing = Lookup(info.site)) {
-    if (*existing->signature != *sig.signature) {
-      throw UsageError("MockItNow: " + name + " at " + file + ":" + std::to_string(line) +
-                       " names the same code as " + existing->name +
-                       " registered at " + Loc(existing->loc) +
-                       " with a different signature (identical code folding, or a "
-                       "wrong cast?)");
-    }
-    CodeSymbol code;
-    if (!what.empty() && !existing->text.empty() &&
-        UnqualifiedName(what) != UnqualifiedName(existing->text) &&
-        LookupCodeSymbol(info.entry, &code) && !code.aliases.empty()) {
-      throw UsageError("MockItNow: " + name + " at " + file + ":" + std::to_string(line) +
-                       " is the same code as " + existing->name + " registered at " +
-                       Loc(existing->loc) +
-                       ": identical code folding (gcc -fipa-icf, or the linker's "
-                       "--icf) merged them, so one mock would answer for both. Build the "
-                       "code under test with -fno-ipa-icf (mockitnow_instrument adds it) "
-                       "and link the test without --icf");
-    }
-    if (!reuse) {
-      ReportUsage("MockItNow: " + name + " is registered twice: first at " +
-                      Loc(existing->loc) + "; the second REGISTER is ignored",
-                  file, line);
-    }
-    return existing;
-  }
+  if (!refused.empty()) throw UsageError(cannot + refused);
+  if (Registration* existing = Lookup(info.site))
+    return RegisteredAgain(*this, existing, name, what, info, sig, file, line, reuse);
   std::string pad_error;
   bool fast = false;
   if (info.pad && !(WantsFast(this) ? ArmPadFast(info, &fast, &pad_error)
                                     : ArmPad(info, &pad_error))) {
-    throw UsageError("MockItNow: cannot mock " + name + " (registered at " + file + ":" +
-                     std::to_string(line) + "): its patchable entry at " +
-                     PrintPointer(info.pad) + " could not be patched: " + pad_error);
+    throw UsageError(cannot + "its patchable entry at " + PrintPointer(info.pad) +
+                     " could not be patched: " + pad_error);
   }
   auto reg = std::make_unique<Registration>();
   reg->pad = info.pad;
@@ -323,8 +294,6 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->text = what;
   reg->signature = sig.signature;
   reg->is_noexcept = sig.is_noexcept;
-  reg->is_member = sig.is_member;
-  reg->arity = sig.arity;
   reg->no_args_decide = sig.no_args_decide;
   reg->no_args_target = sig.no_args_target;
   reg->args_target = sig.args_target;
@@ -375,7 +344,7 @@ void Session::CheckInlinedCopies(Registration* reg) {
   hint += ": calls there run the real code. Keep it out of line (mockitnow_instrument's "
           "default inlining policy, without KEEP_INLINING), or mark it MOCKITNOW_MOCKABLE";
   reg->inlined_hint = hint;
-  if (fail_on_inlined_copies) {
+  if (fail_on_inlined_copies_) {
     ReportUsage(hint, reg->loc.file.c_str(), reg->loc.line);
   } else {
     std::fprintf(stderr, "%s:%d: MockItNow warning\n%s\n", reg->loc.file.c_str(),

@@ -101,7 +101,6 @@ void ReportThrowMismatch(const char* file, int line, const char* statement,
   std::string m = std::string("Expected: ") + statement +
                   " throws an exception of type " + type + ".\n  Actual: " + actual +
                   ".";
-  if (Session* s = LiveSession(TS())) ++s->failures;
   GetReporter()->ReportFailure({Failure::Kind::kUsage, m, file, line});
 }
 

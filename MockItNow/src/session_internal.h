@@ -58,6 +58,16 @@ void SetFast(const Session* s, bool on);
 // "file:line", as every message prints a source location.
 std::string Loc(const SourceLoc& l);
 
+// messages.cpp: the failure texts. `actual`: the call's printed arguments.
+std::string WrongOrderText(const Registration* reg, const std::string& actual,
+                           const ExpectationBase& later_match, const ExpectationBase* pending);
+std::string WrongArgumentsText(const Registration* reg, const std::string& actual,
+                               const ExpectationBase& closest, const std::string& why);
+std::string TooManyCallsText(const Registration* reg, const std::string& actual,
+                             unsigned expected_calls, const ExpectationBase& last);
+std::string UnexpectedCallText(const Registration* reg, const std::string& actual);
+std::string MissingCallText(const ExpectationBase& e);
+
 }  // namespace internal
 }  // namespace MockItNow
 

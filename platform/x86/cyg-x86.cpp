@@ -184,8 +184,7 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
         read = CygArgsRead(reg->args_plan.get(), w.frame, &ts.args_call, &why);
         if (!read) {
           Session* s = reg->session;
-          std::unique_lock<std::recursive_mutex> lock(s->mutex, std::defer_lock);
-          if (s->intercept_all_threads) lock.lock();
+          auto lock = s->LockForCall();
           reg->args_unread = why;
         }
       }

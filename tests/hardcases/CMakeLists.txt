@@ -123,3 +123,5 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # va_list is __va_list_tag[1]; gcc warns about its attributes in templates.
   target_compile_options(test_hc_abi PRIVATE -Wno-attributes -Wno-ignored-attributes)
 endif()
+# No warning from MockItNow's headers for any signature of the ABI corpus.
+target_compile_options(test_hc_abi PRIVATE -Werror)
