@@ -42,6 +42,7 @@ set(MOCKITNOW_CORE_SOURCES
   MockItNow/src/mocker.cpp        # the Mocker, RECORD/REPLAY, record scopes
   MockItNow/src/names.cpp         # demangled names and printed values
   MockItNow/src/symbol.cpp        # REGISTER_SYMBOL: functions found by name
+  MockItNow/src/symbol_names.cpp  # how it compares names
   MockItNow/src/report.cpp)       # reporters, exit status, uncaught usage errors
 add_library(MockItNow STATIC ${MOCKITNOW_CORE_SOURCES} ${MOCKITNOW_PLATFORM_SOURCES})
 add_library(MockItNow::MockItNow ALIAS MockItNow)

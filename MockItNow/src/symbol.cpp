@@ -28,97 +28,11 @@
 #include "MockItNow/MockItNow.h"
 #include "MockItNow/internal/platform.h"
 #include "MockItNow/src/session_internal.h"
+#include "MockItNow/src/symbol_names.h"
 
 namespace MockItNow {
 namespace internal {
 namespace {
-
-std::string NoSpaces(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    if (c != ' ') out += c;
-  return out;
-}
-
-std::string WithoutAnonymous(std::string s) {
-  static const std::string kAnon = "(anonymousnamespace)::";
-  for (std::size_t p; (p = s.find(kAnon)) != std::string::npos;) s.erase(p, kAnon.size());
-  return s;
-}
-
-// The position of the '(' that opens the parameters: the last top-level one.
-std::size_t ParamsStart(const std::string& s) {
-  int depth = 0;
-  std::size_t open = std::string::npos;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c == '(' && depth == 0 && (i == 0 || s.compare(i, 20, "(anonymous namespace") != 0))
-      open = i;
-    if (c == '(' || c == '<') ++depth;
-    if ((c == ')' || c == '>') && depth > 0) --depth;
-  }
-  return open;
-}
-
-// "int Max<int>(int, int)" -> "Max<int>"; "ns::(anonymous namespace)::f(int)"
-// -> "ns::(anonymous namespace)::f"; a C name stays as it is.
-std::string BaseName(const std::string& demangled) {
-  std::string s = demangled.substr(0, std::min(ParamsStart(demangled), demangled.size()));
-  int depth = 0;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c == '(' || c == '<') ++depth;
-    if ((c == ')' || c == '>') && depth > 0) --depth;
-    if (c == ' ' && depth == 0) start = i + 1;  // after a template's return type
-  }
-  return s.substr(start);
-}
-
-// The last "::" component, for near names and the debug information.
-std::string LastComponent(const std::string& name) {
-  const std::size_t colon = name.rfind("::");
-  return colon == std::string::npos ? name : name.substr(colon + 2);
-}
-
-bool NameMatches(const std::string& wanted, const std::string& candidate) {
-  if (candidate == wanted) return true;
-  return candidate.size() > wanted.size() + 2 &&
-         candidate.compare(candidate.size() - wanted.size(), wanted.size(), wanted) == 0 &&
-         candidate.compare(candidate.size() - wanted.size() - 2, 2, "::") == 0;
-}
-
-bool FileMatches(const std::string& wanted, const std::string& path) {
-  if (wanted.empty() || path.empty()) return false;
-  if (path == wanted) return true;
-  return path.size() > wanted.size() &&
-         path.compare(path.size() - wanted.size(), wanted.size(), wanted) == 0 &&
-         path[path.size() - wanted.size() - 1] == '/';
-}
-
-std::string FileBase(const std::string& path) {
-  return path.substr(path.find_last_of('/') + 1);
-}
-
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  return s;
-}
 
 struct Candidate {
   FunctionSymbol sym;
@@ -238,168 +152,212 @@ std::string Mismatch(const SignatureInfo& sig, const DebugFunction& debug) {
   return "";
 }
 
-}  // namespace
+// What REGISTER_SYMBOL was given: "file:name" (the first ':' that is not
+// half of a "::"), and the forms of the name the matching uses.
+struct Spec {
+  std::string file, name;  // name without spaces
+  std::string wanted;      // name without "(anonymous namespace)::"
+  bool with_params = false;
+  // The last component of the name, and the identifier a C++ symbol spells
+  // out in its mangled form ("checksum" in _ZN12_GLOBAL__N_18checksumEi):
+  // only those symbols are demangled, unless nothing is found and near
+  // names are looked for.
+  std::string last, ident, last_lower;
+};
 
-const void* FindSymbol(const char* spec_text, const SignatureInfo& sig, const char* file,
-                       int line, std::string* name_out) {
-  GuardScope guard;
-  const std::string spec = spec_text ? spec_text : "";
-  const std::string where = "MockItNow: cannot register symbol \"" + spec + "\" at " +
-                            std::string(file ? file : "?") + ":" + std::to_string(line) + ": ";
-  // "file:name": the first ':' that is not half of a "::".
-  std::string want_file, want_name = spec;
+Spec ParseSpec(const std::string& spec, const std::string& where) {
+  Spec r;
+  r.name = spec;
   for (std::size_t i = 0; i < spec.size(); ++i) {
     if (spec[i] != ':') continue;
     if (i + 1 < spec.size() && spec[i + 1] == ':') {
       ++i;
       continue;
     }
-    want_file = spec.substr(0, i);
-    want_name = spec.substr(i + 1);
+    r.file = spec.substr(0, i);
+    r.name = spec.substr(i + 1);
     break;
   }
-  want_name = NoSpaces(want_name);
-  while (!want_file.empty() && want_file.front() == ' ') want_file.erase(0, 1);
-  while (!want_file.empty() && want_file.back() == ' ') want_file.pop_back();
-  if (want_name.empty()) throw UsageError(where + "no function name given");
-  const std::string wanted = WithoutAnonymous(want_name);
-  const bool with_params = wanted.find('(') != std::string::npos;
-  // The identifier a C++ symbol spells out in its mangled form ("checksum"
-  // in _ZN12_GLOBAL__N_18checksumEi): only those symbols are demangled,
-  // unless nothing is found and near names are looked for.
-  const std::string last = LastComponent(BaseName(wanted));
-  const std::string ident = last.substr(0, last.find('<'));
-  const std::string wanted_last = Lower(last);
+  r.name = NoSpaces(r.name);
+  while (!r.file.empty() && r.file.front() == ' ') r.file.erase(0, 1);
+  while (!r.file.empty() && r.file.back() == ' ') r.file.pop_back();
+  if (r.name.empty()) throw UsageError(where + "no function name given");
+  r.wanted = WithoutAnonymous(r.name);
+  r.with_params = r.wanted.find('(') != std::string::npos;
+  r.last = LastComponent(BaseName(r.wanted));
+  r.ident = r.last.substr(0, r.last.find('<'));
+  r.last_lower = Lower(r.last);
+  return r;
+}
 
-  std::vector<FunctionSymbol> symbols = ListFunctionSymbols();
-  std::vector<Candidate> named, near;
+Candidate MakeCandidate(const FunctionSymbol& sym) {
+  Candidate c;
+  c.demangled = Demangle(sym.symbol.c_str());
+  c.base = BaseName(c.demangled);
+  c.file = sym.file;
+  c.sym = sym;
+  return c;
+}
+
+// The functions the name names, once per entry (the alias that knows its
+// file preferred).
+std::vector<Candidate> Named(const Spec& spec, const std::vector<FunctionSymbol>& symbols) {
+  std::vector<Candidate> named;
   std::map<const void*, std::size_t> seen;  // entry -> index in `named`
-  auto make = [](const FunctionSymbol& sym) {
-    Candidate c;
-    c.demangled = Demangle(sym.symbol.c_str());
-    c.base = BaseName(c.demangled);
-    c.file = sym.file;
-    c.sym = sym;
-    return c;
-  };
   for (const FunctionSymbol& sym : symbols) {
-    if (sym.symbol != want_name && sym.symbol.find(ident) == std::string::npos) continue;
-    Candidate c = make(sym);
+    if (sym.symbol != spec.name && sym.symbol.find(spec.ident) == std::string::npos) continue;
+    Candidate c = MakeCandidate(sym);
     // With parameters: the name and its parameters, never a template's return type.
     const std::size_t params = ParamsStart(c.demangled);
     const std::string form = WithoutAnonymous(NoSpaces(
-        with_params && params != std::string::npos ? c.base + c.demangled.substr(params)
-                                                   : c.base));
-    if (c.sym.symbol != want_name && !NameMatches(wanted, form)) continue;
+        spec.with_params && params != std::string::npos ? c.base + c.demangled.substr(params)
+                                                        : c.base));
+    if (c.sym.symbol != spec.name && !NameMatches(spec.wanted, form)) continue;
     auto at = seen.find(c.sym.entry);
     if (at == seen.end()) {
       seen.emplace(c.sym.entry, named.size());
       named.push_back(std::move(c));
     } else if (named[at->second].file.empty() && !c.file.empty()) {
-      named[at->second] = std::move(c);  // the alias that knows its file
+      named[at->second] = std::move(c);
     }
   }
-  if (named.empty() && !wanted_last.empty()) {
-    for (const FunctionSymbol& sym : symbols) {
-      if (sym.symbol.empty() || near.size() >= 64) continue;
-      Candidate c = make(sym);
-      const std::string name = Lower(LastComponent(c.base));
-      if ((wanted_last.size() >= 3 && name.find(wanted_last) != std::string::npos) ||
-          EditDistance(name, wanted_last) <= std::max<std::size_t>(1, wanted_last.size() / 4))
-        near.push_back(std::move(c));
-    }
+  return named;
+}
+
+// Functions whose names are close to the one asked for (at most 64).
+std::vector<Candidate> Near(const Spec& spec, const std::vector<FunctionSymbol>& symbols) {
+  std::vector<Candidate> near;
+  if (spec.last_lower.empty()) return near;
+  for (const FunctionSymbol& sym : symbols) {
+    if (sym.symbol.empty() || near.size() >= 64) continue;
+    Candidate c = MakeCandidate(sym);
+    const std::string name = Lower(LastComponent(c.base));
+    const std::string& want = spec.last_lower;
+    if ((want.size() >= 3 && name.find(want) != std::string::npos) ||
+        EditDistance(name, want) <= std::max<std::size_t>(1, want.size() / 4))
+      near.push_back(std::move(c));
   }
+  return near;
+}
+
+// The named functions in the file asked for (all of them without one).
+std::vector<Candidate*> InFile(const Spec& spec, std::vector<Candidate>& named) {
   std::vector<Candidate*> chosen;
   for (Candidate& c : named) {
-    if (want_file.empty() || FileMatches(want_file, FileOf(c))) {
+    if (spec.file.empty() || FileMatches(spec.file, FileOf(c))) {
       chosen.push_back(&c);
       continue;
     }
     // The symbol table's file may be a path the debug information also has.
     DebugFunction debug;
     DescribeFunction(c.sym.entry, &debug);
-    if (debug.found && FileMatches(want_file, debug.file)) chosen.push_back(&c);
+    if (debug.found && FileMatches(spec.file, debug.file)) chosen.push_back(&c);
   }
+  return chosen;
+}
 
-  if (chosen.empty()) {
-    std::string message = where;
-    if (!named.empty()) {
-      message += "no function named " + want_name + " is in " + want_file + "; there " +
-                 (named.size() == 1 ? "is" : "are") + ":";
-      for (Candidate& c : named) message += "\n  " + Describe(c);
-      throw UsageError(message);
-    }
-    const std::vector<std::string> inlined = FindInlinedOnly(last);
-    if (!inlined.empty()) {
-      message += "the compiler inlined it into every caller and kept no out-of-line copy, "
-                 "so there is no function to mock (no call reaches a hook):";
-      for (const std::string& s : inlined) message += "\n  " + s;
-      message += "\nKeep it out of line: mockitnow_instrument's default inlining policy "
-                 "(without KEEP_INLINING), or mark it MOCKITNOW_MOCKABLE";
-      throw UsageError(message);
-    }
-    message += "no function of that name in the symbol tables (.symtab) of the loaded "
-               "modules (a stripped module has none; a function the compiler inlined "
-               "everywhere has no symbol either)";
-    if (!near.empty()) {
-      message += ". Near names:";
-      std::sort(near.begin(), near.end(), [](Candidate& a, Candidate& b) {
-        return std::make_pair(a.demangled, FileBase(FileOf(a))) <
-               std::make_pair(b.demangled, FileBase(FileOf(b)));
-      });
-      std::size_t shown = 0;
-      for (Candidate& c : near) {
-        if (++shown > 10) {
-          message += "\n  ...";
-          break;
-        }
-        message += "\n  " + Describe(c);
-      }
-    }
+[[noreturn]] void ThrowNotFound(const std::string& where, const Spec& spec,
+                                std::vector<Candidate>& named,
+                                const std::vector<FunctionSymbol>& symbols) {
+  std::string message = where;
+  if (!named.empty()) {
+    message += "no function named " + spec.name + " is in " + spec.file + "; there " +
+               (named.size() == 1 ? "is" : "are") + ":";
+    for (Candidate& c : named) message += "\n  " + Describe(c);
     throw UsageError(message);
   }
-  if (chosen.size() > 1) {
-    std::string message = where + std::to_string(chosen.size()) +
-                          " functions have that name; name one as \"file.cpp:name\" or by "
-                          "its full demangled name:";
-    std::sort(chosen.begin(), chosen.end(), [](Candidate* a, Candidate* b) {
-      return std::make_pair(FileBase(FileOf(*a)), a->demangled) <
-             std::make_pair(FileBase(FileOf(*b)), b->demangled);
+  const std::vector<std::string> inlined = FindInlinedOnly(spec.last);
+  if (!inlined.empty()) {
+    message += "the compiler inlined it into every caller and kept no out-of-line copy, "
+               "so there is no function to mock (no call reaches a hook):";
+    for (const std::string& s : inlined) message += "\n  " + s;
+    message += "\nKeep it out of line: mockitnow_instrument's default inlining policy "
+               "(without KEEP_INLINING), or mark it MOCKITNOW_MOCKABLE";
+    throw UsageError(message);
+  }
+  message += "no function of that name in the symbol tables (.symtab) of the loaded "
+             "modules (a stripped module has none; a function the compiler inlined "
+             "everywhere has no symbol either)";
+  std::vector<Candidate> near = Near(spec, symbols);
+  if (!near.empty()) {
+    message += ". Near names:";
+    std::sort(near.begin(), near.end(), [](Candidate& a, Candidate& b) {
+      return std::make_pair(a.demangled, FileBase(FileOf(a))) <
+             std::make_pair(b.demangled, FileBase(FileOf(b)));
     });
-    for (Candidate* c : chosen) message += "\n  " + Describe(*c);
-    throw UsageError(message);
+    std::size_t shown = 0;
+    for (Candidate& c : near) {
+      if (++shown > 10) {
+        message += "\n  ...";
+        break;
+      }
+      message += "\n  " + Describe(c);
+    }
   }
+  throw UsageError(message);
+}
 
-  Candidate& found = *chosen.front();
+[[noreturn]] void ThrowAmbiguous(const std::string& where, std::vector<Candidate*> chosen) {
+  std::string message = where + std::to_string(chosen.size()) +
+                        " functions have that name; name one as \"file.cpp:name\" or by "
+                        "its full demangled name:";
+  std::sort(chosen.begin(), chosen.end(), [](Candidate* a, Candidate* b) {
+    return std::make_pair(FileBase(FileOf(*a)), a->demangled) <
+           std::make_pair(FileBase(FileOf(*b)), b->demangled);
+  });
+  for (Candidate* c : chosen) message += "\n  " + Describe(*c);
+  throw UsageError(message);
+}
+
+// The signature given against the function's debug information, where it
+// has some: a mismatch, or a call convention the optimiser changed, is refused.
+void CheckSignature(const std::string& where, const SignatureInfo& sig, Candidate& found) {
   DebugFunction debug;
   DescribeFunction(found.sym.entry, &debug);
-  if (debug.found) {
-    const std::string given = Prettify(Demangle(sig.ret_type->name()));
-    const std::string mismatch = Mismatch(sig, debug);
-    if (!mismatch.empty()) {
-      throw UsageError(where + "the signature given, " +
-                       (sig.ret_size == 0 ? std::string("void") : given) +
-                       sig.pretty_params() + ", is not that of " + Describe(found) +
-                       ": " + mismatch);
-    }
-    if (sizeof(void*) == 4 && debug.first_register_param >= 0 && !sig.register_args) {
-      throw UsageError(
-          where + Describe(found) + " receives parameter " +
-          std::to_string(debug.first_register_param + 1) +
-          " in a register (its debug information says so): the optimiser gave this "
-          "function, which only its own file calls, a register convention of its own "
-          "(i386: gcc regparm(3), clang fastcc), so a mock of the signature given would "
-          "read the wrong arguments. Take its address in its file (a function whose "
-          "address escapes keeps the standard convention) or give it external linkage");
-    }
-    if (debug.call_changed) {
-      throw UsageError(where + Describe(found) +
-                       " is no longer called as declared: the optimiser changed its "
-                       "parameters (its debug information says DW_CC_nocall), so a mock "
-                       "of that signature would read the wrong registers. Mark it "
-                       "MOCKITNOW_MOCKABLE, or build that file without optimisation");
-    }
+  if (!debug.found) return;
+  const std::string given = Prettify(Demangle(sig.ret_type->name()));
+  const std::string mismatch = Mismatch(sig, debug);
+  if (!mismatch.empty()) {
+    throw UsageError(where + "the signature given, " +
+                     (sig.ret_size == 0 ? std::string("void") : given) +
+                     sig.pretty_params() + ", is not that of " + Describe(found) + ": " +
+                     mismatch);
   }
+  if (sizeof(void*) == 4 && debug.first_register_param >= 0 && !sig.register_args) {
+    throw UsageError(
+        where + Describe(found) + " receives parameter " +
+        std::to_string(debug.first_register_param + 1) +
+        " in a register (its debug information says so): the optimiser gave this "
+        "function, which only its own file calls, a register convention of its own "
+        "(i386: gcc regparm(3), clang fastcc), so a mock of the signature given would "
+        "read the wrong arguments. Take its address in its file (a function whose "
+        "address escapes keeps the standard convention) or give it external linkage");
+  }
+  if (debug.call_changed) {
+    throw UsageError(where + Describe(found) +
+                     " is no longer called as declared: the optimiser changed its "
+                     "parameters (its debug information says DW_CC_nocall), so a mock "
+                     "of that signature would read the wrong registers. Mark it "
+                     "MOCKITNOW_MOCKABLE, or build that file without optimisation");
+  }
+}
+
+}  // namespace
+
+const void* FindSymbol(const char* spec_text, const SignatureInfo& sig, const char* file,
+                       int line, std::string* name_out) {
+  GuardScope guard;
+  const std::string text = spec_text ? spec_text : "";
+  const std::string where = "MockItNow: cannot register symbol \"" + text + "\" at " +
+                            std::string(file ? file : "?") + ":" + std::to_string(line) + ": ";
+  const Spec spec = ParseSpec(text, where);
+  const std::vector<FunctionSymbol> symbols = ListFunctionSymbols();
+  std::vector<Candidate> named = Named(spec, symbols);
+  std::vector<Candidate*> chosen = InFile(spec, named);
+  if (chosen.empty()) ThrowNotFound(where, spec, named, symbols);
+  if (chosen.size() > 1) ThrowAmbiguous(where, chosen);
+  Candidate& found = *chosen.front();
+  CheckSignature(where, sig, found);
   *name_out = Prettify(found.base);
   return found.sym.entry;
 }

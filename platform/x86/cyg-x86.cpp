@@ -126,7 +126,7 @@ void ReportOnce(Registration* reg, MakeMessage make) {
 // that window and calls a mocked function runs the real one (the rule for
 // handlers inside MockItNow's own code) instead of overwriting them. Every
 // return below lowers it (WindowClosed); of the resumed targets, Finish and
-// FinishWithArgs lower it (typed.h), and the i386 trampoline path lowers it
+// FinishWithArgs lower it (internal/trampoline.h), and the i386 trampoline path lowers it
 // here, its hand-off being on the stack PushHandoff keeps.
 struct WindowClosed {
   ThreadState& ts;
