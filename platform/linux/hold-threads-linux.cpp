@@ -198,6 +198,98 @@ std::chrono::milliseconds HoldTimeout() {
   return std::chrono::milliseconds(ms > 0 ? ms : 2000);
 }
 
+// The threads of one round (under WhileOtherThreadsHeld's mutex): static,
+// since nothing may be allocated while threads are held.
+constexpr int kMaxThreads = 4096;
+struct Round {
+  int tids[kMaxThreads];     // the other threads, as last listed
+  int count;
+  int sent[kMaxThreads];     // signalled this round
+  int n_sent;
+  int skipped[kMaxThreads];  // asleep with the signal blocked: left out
+  int n_skipped;
+};
+
+// A thread that blocks the signal cannot be held. Asleep in the kernel (a
+// helper thread that blocks every signal: qemu-user's, a runtime's) it is at
+// a system call, not inside a pad, and is left out; running, it is waited
+// for until it sleeps, else the write is refused.
+bool LeaveOutBlocking(Round& r, std::chrono::steady_clock::time_point until,
+                      std::string* error) {
+  int kept = 0;
+  for (int i = 0; i < r.count; ++i) {
+    std::string name;
+    char state;
+    bool skip = false;
+    while (BlocksSignal(r.tids[i], HoldSignal(), &name, &state)) {
+      if (state != 'R') {
+        skip = true;
+        break;
+      }
+      if (std::chrono::steady_clock::now() > until) {
+        *error = Refusal("thread " + std::to_string(r.tids[i]) + " (" + name +
+                             ") blocks signal " + std::to_string(HoldSignal()) +
+                             " and keeps running",
+                         kBlockingThread);
+        return false;
+      }
+      sched_yield();
+    }
+    if (!skip)
+      r.tids[kept++] = r.tids[i];
+    else
+      r.skipped[r.n_skipped++] = r.tids[i];
+  }
+  r.count = kept;
+  return true;
+}
+
+// Sends to every thread not sent to yet, until a reading of the task list
+// finds none: every thread running code is then held. False if one did not
+// arrive in its handler by `until`, or the threads could not be listed.
+bool HoldAll(Round& r, int round, std::chrono::steady_clock::time_point until) {
+  for (;;) {
+    int more = 0;
+    for (int i = 0; i < r.count; ++i) {
+      if (InList(r.sent, r.n_sent, r.tids[i]) || r.n_sent == kMaxThreads) continue;
+      if (Send(r.tids[i], round)) {  // else ESRCH: the thread has exited
+        r.sent[r.n_sent++] = r.tids[i];
+        ++more;
+      }
+    }
+    const int expected = r.n_sent;
+    if (!WaitUntil([&] { return g_arrived.load(std::memory_order_acquire) >= expected; },
+                   until))
+      return false;
+    if (more == 0) return true;
+    r.count = OtherThreads(r.tids, kMaxThreads);
+    if (r.count < 0) return false;
+    int kept = 0;  // the threads left out before stay out
+    for (int i = 0; i < r.count; ++i)
+      if (!InList(r.skipped, r.n_skipped, r.tids[i])) r.tids[kept++] = r.tids[i];
+    r.count = kept;
+  }
+}
+
+// Why a round did not hold every thread, asked once nothing is held: a
+// thread that blocks the signal (its SigBlk; checked only now, as a thread
+// still leaving the handler of the round before blocks it for an instant),
+// else the time-out.
+std::string WhyNotHeld(const Round& r, int arrived, std::chrono::milliseconds timeout) {
+  for (int i = 0; i < r.n_sent; ++i) {
+    std::string name;
+    char state;
+    if (BlocksSignal(r.sent[i], HoldSignal(), &name, &state)) {
+      return Refusal("thread " + std::to_string(r.sent[i]) + " (" + name +
+                         ") blocks signal " + std::to_string(HoldSignal()),
+                     kBlockingThread);
+    }
+  }
+  return Refusal(std::to_string(r.n_sent - arrived) + " of " + std::to_string(r.n_sent) +
+                     " other threads did not stop within " + std::to_string(timeout.count()) +
+                     " ms (signal " + std::to_string(HoldSignal()) + ")",
+                 "MOCKITNOW_HOLD_TIMEOUT_MS sets the wait");
+}
 
 }  // namespace
 
@@ -205,50 +297,19 @@ bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* 
                            bool (*write)(void*), void* arg, std::string* error) {
   static std::mutex mutex;  // one round at a time
   std::lock_guard<std::mutex> lock(mutex);
-  constexpr int kMax = 4096;
-  static int tids[kMax], sent[kMax], skipped[kMax];  // under `mutex`
-  int n_skipped = 0;
-  int count = OtherThreads(tids, kMax);
-  if (count < 0) {
-    *error = "the process has more than " + std::to_string(kMax) +
+  static Round r;
+  r.n_sent = r.n_skipped = 0;
+  r.count = OtherThreads(r.tids, kMaxThreads);
+  if (r.count < 0) {
+    *error = "the process has more than " + std::to_string(kMaxThreads) +
              " threads, too many to hold while the function's pad of several NOPs is "
              "rewritten";
     return false;
   }
-  // A thread that blocks the signal cannot be held. Asleep in the kernel
-  // (a helper thread that blocks every signal: qemu-user's, a runtime's) it
-  // is at a system call, not inside a pad, and is left out; running, it is
-  // waited for until it sleeps, else the write is refused (below).
   const auto timeout = HoldTimeout();
   const auto until = std::chrono::steady_clock::now() + timeout;
-  {
-    int kept = 0;
-    for (int i = 0; i < count; ++i) {
-      std::string name;
-      char state;
-      bool skip = false;
-      while (BlocksSignal(tids[i], HoldSignal(), &name, &state)) {
-        if (state != 'R') {
-          skip = true;
-          break;
-        }
-        if (std::chrono::steady_clock::now() > until) {
-          *error = Refusal("thread " + std::to_string(tids[i]) + " (" + name +
-                               ") blocks signal " + std::to_string(HoldSignal()) +
-                               " and keeps running",
-                           kBlockingThread);
-          return false;
-        }
-        sched_yield();
-      }
-      if (!skip)
-        tids[kept++] = tids[i];
-      else
-        skipped[n_skipped++] = tids[i];
-    }
-    count = kept;
-  }
-  if (count == 0) return write(arg);
+  if (!LeaveOutBlocking(r, until, error)) return false;
+  if (r.count == 0) return write(arg);
   if (!InstallHandler(error)) return false;
   g_skip_from.store(reinterpret_cast<std::uintptr_t>(skip_from), std::memory_order_relaxed);
   g_skip_to.store(reinterpret_cast<std::uintptr_t>(skip_to), std::memory_order_relaxed);
@@ -256,66 +317,15 @@ bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* 
   g_left.store(0, std::memory_order_relaxed);
   const int round = g_round.load(std::memory_order_relaxed) + 1;
   g_round.store(round, std::memory_order_release);
-  int n_sent = 0;
-  bool held = true;
-  // Send to every thread not sent to yet, until a reading of the task list
-  // finds none: every thread running code is then held.
-  for (;;) {
-    int more = 0;
-    for (int i = 0; i < count; ++i) {
-      if (InList(sent, n_sent, tids[i]) || n_sent == kMax) continue;
-      if (Send(tids[i], round)) {  // else ESRCH: the thread has exited
-        sent[n_sent++] = tids[i];
-        ++more;
-      }
-    }
-    const int expected = n_sent;
-    if (!WaitUntil([&] { return g_arrived.load(std::memory_order_acquire) >= expected; },
-                   until)) {
-      held = false;
-      break;
-    }
-    if (more == 0) break;
-    count = OtherThreads(tids, kMax);
-    if (count < 0) {
-      held = false;
-      break;
-    }
-    // The threads left out above stay out.
-    int kept = 0;
-    for (int i = 0; i < count; ++i)
-      if (!InList(skipped, n_skipped, tids[i])) tids[kept++] = tids[i];
-    count = kept;
-  }
-  bool ok = false;
-  if (held) ok = write(arg);
+  const bool held = HoldAll(r, round, until);
+  const bool ok = held && write(arg);
   const int arrived = g_arrived.load(std::memory_order_acquire);
   g_released.store(round, std::memory_order_release);
   // Wait for the held threads to leave, so that the next round's counters
   // start from zero (bounded: a thread that cannot run is not waited for).
   WaitUntil([&] { return g_left.load(std::memory_order_acquire) >= arrived; },
             std::chrono::steady_clock::now() + timeout);
-  if (!held) {
-    // Why, now that nothing is held: a thread that blocks the signal (its
-    // SigBlk; checked only now, as a thread still leaving the handler of
-    // the round before blocks it for an instant).
-    for (int i = 0; i < n_sent; ++i) {
-      std::string name;
-      char state;
-      if (BlocksSignal(sent[i], HoldSignal(), &name, &state)) {
-        *error = Refusal("thread " + std::to_string(sent[i]) + " (" + name +
-                             ") blocks signal " + std::to_string(HoldSignal()),
-                         kBlockingThread);
-        return false;
-      }
-    }
-    *error = Refusal(std::to_string(n_sent - arrived) + " of " + std::to_string(n_sent) +
-                         " other threads did not stop within " +
-                         std::to_string(timeout.count()) + " ms (signal " +
-                         std::to_string(HoldSignal()) + ")",
-                     "MOCKITNOW_HOLD_TIMEOUT_MS sets the wait");
-    return false;
-  }
+  if (!held) *error = WhyNotHeld(r, arrived, timeout);
   return ok;
 }
 
