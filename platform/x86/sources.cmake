@@ -13,9 +13,11 @@ if(MOCKITNOW_BACKEND STREQUAL "fentry")
     ${_abi}/platform-${MOCKITNOW_ABI}.cpp)
 else()  # instrument-functions
   # Self-contained: no thunk, so no vector-width selection (platform-<abi>.cpp).
+  # The DWARF argument reader may be more than one file (cyg-dwarf-*-<abi>.cpp).
+  file(GLOB _dwarf_parts ${_abi}/cyg-dwarf-*${MOCKITNOW_ABI}.cpp)
   set(MOCKITNOW_PLATFORM_SOURCES
     ${_x86}/code-x86.cpp
     ${_x86}/cyg-x86.cpp
     ${_abi}/cyg-${MOCKITNOW_ABI}.S
-    ${_abi}/cyg-dwarf-${MOCKITNOW_ABI}.cpp)
+    ${_dwarf_parts})
 endif()

@@ -1,79 +1,30 @@
-// x86-64 argument reading for the instrument-functions backend: by the time
+// x86-64 argument reading for the instrument-functions backend, at
+// registration: the plan of where each parameter is. By the time
 // __cyg_profile_func_enter runs, the prologue has moved the argument
 // registers, and the hook call has clobbered the caller-saved ones. The
 // compiler's DWARF location descriptions (libdw) say where each parameter
 // lives at the hook's return address: a callee-saved register, a stack slot
 // (frame base / CFA relative), the caller's stack (arguments 7+), or pieces
 // of those. Anything else (a caller-saved register, DW_OP_entry_value, no
-// location at all) is reported, never guessed.
+// location at all) is reported, never guessed. The hook's half, which
+// evaluates the plan in each call, is cyg-dwarf-eval-x86_64-sysv.cpp.
 #include <elfutils/libdw.h>
 #include <elfutils/libdwfl.h>
 #include <dwarf.h>
-#include <sys/uio.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <vector>
 
-#include "platform/x86/cyg-dwarf.h"
+#include "platform/x86_64-sysv/cyg-dwarf-plan-x86_64-sysv.h"
 
 namespace MockItNow {
 namespace internal {
 namespace {
 
-struct Op {
-  std::uint8_t atom;
-  std::uint64_t n1, n2;
-  std::vector<unsigned char> block;  // DW_OP_implicit_value
-};
-using Expr = std::vector<Op>;
-
-struct Piece {
-  Expr expr;
-  std::size_t size = 0;  // 0: the whole value (no DW_OP_piece)
-};
-
-struct Param {
-  std::string label;  // "argument 1 (`b`)"
-  ArgSpec spec;
-  std::vector<Piece> pieces;
-  std::size_t offset = 0;  // into ArgsCall::bytes (kValue)
-};
-
-struct Plan {
-  std::uintptr_t ra = 0;  // the hook's return address the plan is for
-  Expr frame_base;
-  std::vector<Param> params;
-};
-
-const char* RegName(unsigned r) {
-  static const char* const kNames[] = {"rax", "rdx", "rcx", "rbx", "rsi", "rdi",
-                                       "rbp", "rsp", "r8",  "r9",  "r10", "r11",
-                                       "r12", "r13", "r14", "r15", "rip"};
-  if (r < 17) return kNames[r];
-  if (r < 33) {
-    static const char* const kXmm[] = {"xmm0", "xmm1", "xmm2",  "xmm3",  "xmm4",  "xmm5",
-                                       "xmm6", "xmm7", "xmm8",  "xmm9",  "xmm10", "xmm11",
-                                       "xmm12", "xmm13", "xmm14", "xmm15"};
-    return kXmm[r - 17];
-  }
-  return "a vector or x87 register";
-}
-
-// Index into CygFrame::regs (rbx rbp r12 r13 r14 r15, as in
-// cyg-x86_64-sysv.S), -2 for rsp, -1 for a register the hook call clobbers.
-int FrameReg(unsigned r) {
-  switch (r) {
-    case 3: return 0;
-    case 6: return 1;
-    case 12: case 13: case 14: case 15: return static_cast<int>(r) - 10;
-    case 7: return -2;
-    default: return -1;
-  }
-}
+using namespace cyg_dwarf;
 
 Dwfl* TheDwfl(bool refresh, std::string* why) {
   static const Dwfl_Callbacks kCallbacks = {dwfl_linux_proc_find_elf,
@@ -190,21 +141,6 @@ bool Supported(std::uint8_t op) {
   }
 }
 
-std::string OpName(std::uint8_t op) {
-  switch (op) {
-    case DW_OP_entry_value: case DW_OP_GNU_entry_value:
-      return "DW_OP_entry_value (the value the register had on entry, which is gone)";
-    case DW_OP_bit_piece: return "DW_OP_bit_piece";
-    case DW_OP_implicit_pointer: case DW_OP_GNU_implicit_pointer:
-      return "DW_OP_implicit_pointer";
-    default: {
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "DWARF operation 0x%02x", op);
-      return buf;
-    }
-  }
-}
-
 // Reads the location expression of `attr` at `pc` into pieces.
 bool LocationAt(Dwarf_Attribute* attr, Dwarf_Addr pc, std::vector<Piece>* pieces,
                 std::string* why) {
@@ -280,150 +216,98 @@ std::string CheckType(Dwarf_Die* param, const ArgSpec& spec) {
   return {};
 }
 
-// Reads `n` bytes of this process's memory; false where it is not mapped.
-bool ReadMemory(std::uintptr_t from, void* to, std::size_t n) {
-  iovec local{to, n};
-  iovec remote{reinterpret_cast<void*>(from), n};
-  return process_vm_readv(getpid(), &local, 1, &remote, 1, 0) == static_cast<ssize_t>(n);
+// The compilation unit whose code holds `addr`, and its module's bias.
+Dwarf_Die* UnitOf(Dwarf_Addr addr, Dwarf_Addr* bias, std::string* why) {
+  Dwfl* dwfl = TheDwfl(false, why);
+  if (!dwfl) return nullptr;
+  Dwfl_Module* mod = dwfl_addrmodule(dwfl, addr);
+  if (!mod) {
+    dwfl = TheDwfl(true, why);
+    if (!dwfl) return nullptr;
+    mod = dwfl_addrmodule(dwfl, addr);
+  }
+  Dwarf_Die* cu = mod ? dwfl_module_addrdie(mod, addr, bias) : nullptr;
+  // Without .debug_aranges (clang's default) libdw finds no unit by address:
+  // ask each unit whether it covers the entry.
+  for (Dwarf_Die* u = nullptr; !cu && mod && (u = dwfl_module_nextcu(mod, u, bias));) {
+    if (dwarf_haspc(u, addr - *bias) > 0) cu = u;
+  }
+  if (!cu) {
+    *why = "no debug information (DWARF) covers its code; compile the code under test "
+           "with -g (mockitnow_instrument() adds it)";
+  }
+  return cu;
 }
 
-// The result of one piece: a memory address, a register's value, or a value.
-struct Located {
-  enum { kMemory, kRegister, kValue, kBlock } kind;
-  std::uint64_t value;
-  const std::vector<unsigned char>* block;
-};
+// The concrete (inlined or out-of-line) DIE of declared parameter `d`: the
+// one whose abstract origin it is, or the same position without an origin.
+Dwarf_Die* ConcreteOf(std::vector<Dwarf_Die>& concrete, bool has_origin, Dwarf_Die* d,
+                      std::size_t i) {
+  if (!has_origin) return &concrete[i];
+  for (Dwarf_Die& c : concrete) {
+    Dwarf_Die o;
+    if (Ref(&c, DW_AT_abstract_origin, &o) && dwarf_dieoffset(&o) == dwarf_dieoffset(d))
+      return &c;
+  }
+  return nullptr;
+}
 
-class Evaluator {
- public:
-  Evaluator(const Plan& plan, const CygFrame& f) : plan_(plan), f_(f) {}
+// Where parameter `p` is at the hook (return address `ra`): empty, or why
+// it cannot be read.
+std::string LocateParam(Param* p, Dwarf_Die* declared, Dwarf_Die* located, Dwarf_Addr ra) {
+  std::string problem = CheckType(declared, p->spec);
+  if (!problem.empty()) return problem;
+  Dwarf_Attribute loc;
+  if (!located || !dwarf_attr(located, DW_AT_location, &loc))
+    return "has no location in the debug information (optimised out)";
+  if (!LocationAt(&loc, ra, &p->pieces, &problem)) return problem;
+  if (p->pieces.back().size != 0) {
+    std::size_t described = 0;
+    for (const Piece& piece : p->pieces) described += piece.size;
+    if (described < p->spec.size)
+      return "is partly optimised out at the hook (DWARF describes " +
+             std::to_string(described) + " of its " + std::to_string(p->spec.size) +
+             " bytes)";
+  }
+  if (p->spec.kind == ArgSpec::kIndirect &&
+      (p->pieces.size() != 1 || p->pieces[0].size != 0))
+    return "is passed by invisible reference but described in pieces";
+  return problem;
+}
 
-  bool Reg(unsigned r, std::uint64_t* v, std::string* why) const {
-    int i = FrameReg(r);
-    if (i == -2) {
-      *v = f_.sp;
-      return true;
-    }
-    if (i < 0) {
-      *why = std::string("is in ") + RegName(r) + " at the hook, which the hook call clobbers";
+// Each parameter's label, location pieces and place in ArgsCall::bytes.
+bool PlanParams(Plan* plan, std::vector<Dwarf_Die>& declared,
+                std::vector<Dwarf_Die>& concrete, bool has_origin, const ArgSpec* specs,
+                bool member, Dwarf_Addr ra, std::string* why) {
+  const std::size_t n = declared.size();
+  std::size_t offset = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Param p;
+    p.spec = specs[i];
+    const std::string name = DieName(&declared[i]);
+    p.label = member && i == 0 ? std::string("the object (this)")
+                               : "argument " + std::to_string(i - (member ? 1 : 0)) +
+                                     (name.empty() ? "" : " (`" + name + "`)");
+    const std::string problem = LocateParam(
+        &p, &declared[i], ConcreteOf(concrete, has_origin, &declared[i], i), ra);
+    if (!problem.empty()) {
+      *why = p.label + " " + problem;
       return false;
     }
-    *v = f_.regs[i];
-    return true;
-  }
-
-  bool Eval(const Expr& e, Located* out, std::string* why) const {
-    std::vector<std::uint64_t> st;
-    auto need = [&](std::size_t k) {
-      if (st.size() >= k) return true;
-      *why = "has a malformed DWARF location (stack underflow)";
-      return false;
-    };
-    for (const Op& o : e) {
-      std::uint8_t a = o.atom;
-      if (a >= DW_OP_lit0 && a <= DW_OP_lit31) {
-        st.push_back(a - DW_OP_lit0);
-      } else if ((a >= DW_OP_reg0 && a <= DW_OP_reg31) || a == DW_OP_regx) {
-        unsigned r = a == DW_OP_regx ? static_cast<unsigned>(o.n1) : a - DW_OP_reg0;
-        std::uint64_t v;
-        if (!Reg(r, &v, why)) return false;
-        *out = {Located::kRegister, v, nullptr};
-        return true;
-      } else if ((a >= DW_OP_breg0 && a <= DW_OP_breg31) || a == DW_OP_bregx) {
-        unsigned r = a == DW_OP_bregx ? static_cast<unsigned>(o.n1) : a - DW_OP_breg0;
-        std::uint64_t v;
-        if (!Reg(r, &v, why)) return false;
-        st.push_back(v + (a == DW_OP_bregx ? o.n2 : o.n1));
-      } else {
-        switch (a) {
-          case DW_OP_addr: case DW_OP_const1u: case DW_OP_const1s: case DW_OP_const2u:
-          case DW_OP_const2s: case DW_OP_const4u: case DW_OP_const4s: case DW_OP_const8u:
-          case DW_OP_const8s: case DW_OP_constu: case DW_OP_consts:
-            st.push_back(o.n1);  // libdw sign-extends the signed forms
-            break;
-          case DW_OP_plus_uconst:
-            if (!need(1)) return false;
-            st.back() += o.n1;
-            break;
-          case DW_OP_plus: case DW_OP_minus: {
-            if (!need(2)) return false;
-            std::uint64_t b = st.back();
-            st.pop_back();
-            st.back() = a == DW_OP_plus ? st.back() + b : st.back() - b;
-            break;
-          }
-          case DW_OP_deref: case DW_OP_deref_size: {
-            if (!need(1)) return false;
-            std::size_t n = a == DW_OP_deref ? 8 : static_cast<std::size_t>(o.n1);
-            std::uint64_t v = 0;
-            if (n > 8 || !ReadMemory(st.back(), &v, n)) {
-              *why = "is behind an address that cannot be read";
-              return false;
-            }
-            st.back() = v;
-            break;
-          }
-          case DW_OP_fbreg: {
-            Located base;
-            if (plan_.frame_base.empty()) {
-              *why = "is relative to a frame base the function does not have";
-              return false;
-            }
-            if (!Eval(plan_.frame_base, &base, why)) return false;
-            // A frame base named by a register (DW_OP_reg6) means its value.
-            st.push_back(base.value + o.n1);
-            break;
-          }
-          case DW_OP_call_frame_cfa:
-            st.push_back(f_.cfa);
-            break;
-          case DW_OP_stack_value:
-            if (!need(1)) return false;
-            *out = {Located::kValue, st.back(), nullptr};
-            return true;
-          case DW_OP_implicit_value:
-            *out = {Located::kBlock, 0, &o.block};
-            return true;
-          default:
-            *why = "is described by " + OpName(a) + ", which MockItNow does not evaluate";
-            return false;
-        }
-      }
+    if (p.spec.kind == ArgSpec::kValue) {
+      offset = (offset + p.spec.align - 1) / p.spec.align * p.spec.align;
+      p.offset = offset;
+      offset += p.spec.size;
     }
-    if (!need(1)) return false;
-    *out = {Located::kMemory, st.back(), nullptr};
-    return true;
+    plan->params.push_back(std::move(p));
   }
-
- private:
-  const Plan& plan_;
-  const CygFrame& f_;
-};
-
-// Copies `n` bytes of what `loc` designates to `to`.
-bool Fetch(const Located& loc, void* to, std::size_t n, std::string* why) {
-  switch (loc.kind) {
-    case Located::kMemory:
-      if (ReadMemory(loc.value, to, n)) return true;
-      *why = "is at an address that cannot be read";
-      return false;
-    case Located::kRegister:
-    case Located::kValue:
-      if (n > sizeof loc.value) {
-        *why = "is larger than the register DWARF places it in";
-        return false;
-      }
-      std::memcpy(to, &loc.value, n);
-      return true;
-    case Located::kBlock:
-      if (n > loc.block->size()) {
-        *why = "has a shorter implicit value than its type";
-        return false;
-      }
-      std::memcpy(to, loc.block->data(), n);
-      return true;
+  if (n > ArgsCall::kMaxArgs || offset > ArgsCall::kMaxBytes) {
+    *why = "its arguments exceed what the hook can carry (" +
+           std::to_string(ArgsCall::kMaxArgs) + " arguments, " +
+           std::to_string(ArgsCall::kMaxBytes) + " bytes of values)";
+    return false;
   }
-  return false;
+  return true;
 }
 
 }  // namespace
@@ -435,26 +319,9 @@ std::shared_ptr<const void> CygArgsPlan(const unsigned char* entry,
   static std::mutex mutex;  // libdw's Dwfl is not thread-safe
   std::lock_guard<std::mutex> lock(mutex);
   const Dwarf_Addr addr = reinterpret_cast<std::uintptr_t>(entry);
-  Dwfl* dwfl = TheDwfl(false, why);
-  if (!dwfl) return nullptr;
-  Dwfl_Module* mod = dwfl_addrmodule(dwfl, addr);
-  if (!mod) {
-    dwfl = TheDwfl(true, why);
-    if (!dwfl) return nullptr;
-    mod = dwfl_addrmodule(dwfl, addr);
-  }
   Dwarf_Addr bias = 0;
-  Dwarf_Die* cu = mod ? dwfl_module_addrdie(mod, addr, &bias) : nullptr;
-  // Without .debug_aranges (clang's default) libdw finds no unit by address:
-  // ask each unit whether it covers the entry.
-  for (Dwarf_Die* u = nullptr; !cu && mod && (u = dwfl_module_nextcu(mod, u, &bias));) {
-    if (dwarf_haspc(u, addr - bias) > 0) cu = u;
-  }
-  if (!cu) {
-    *why = "no debug information (DWARF) covers its code; compile the code under test "
-           "with -g (mockitnow_instrument() adds it)";
-    return nullptr;
-  }
+  Dwarf_Die* cu = UnitOf(addr, &bias, why);
+  if (!cu) return nullptr;
   Dwarf_Attribute pa;
   const char* producer_c = dwarf_formstring(dwarf_attr(cu, DW_AT_producer, &pa));
   std::string refused = RefuseProducer(producer_c ? producer_c : "");
@@ -462,9 +329,8 @@ std::shared_ptr<const void> CygArgsPlan(const unsigned char* entry,
     *why = refused;
     return nullptr;
   }
-  const Dwarf_Addr pc = addr - bias;
   Dwarf_Die fn;
-  if (!FindFunction(cu, pc, &fn)) {
+  if (!FindFunction(cu, addr - bias, &fn)) {
     *why = "no debug information (DWARF) describes a function starting at its entry; "
            "compile the code under test with -g (mockitnow_instrument() adds it)";
     return nullptr;
@@ -489,132 +355,9 @@ std::shared_ptr<const void> CygArgsPlan(const unsigned char* entry,
     std::string fb_why;
     if (LocationAt(&fb, ra, &base, &fb_why) && base.size() == 1) plan->frame_base = base[0].expr;
   }
-  std::size_t offset = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    Param p;
-    p.spec = specs[i];
-    std::string name = DieName(&declared[i]);
-    if (member && i == 0) {
-      p.label = "the object (this)";
-    } else {
-      p.label = "argument " + std::to_string(i - (member ? 1 : 0)) +
-                (name.empty() ? "" : " (`" + name + "`)");
-    }
-    Dwarf_Die* located = nullptr;
-    if (!has_origin) {
-      located = &concrete[i];
-    } else {
-      for (Dwarf_Die& c : concrete) {
-        Dwarf_Die o;
-        if (Ref(&c, DW_AT_abstract_origin, &o) &&
-            dwarf_dieoffset(&o) == dwarf_dieoffset(&declared[i])) {
-          located = &c;
-          break;
-        }
-      }
-    }
-    std::string problem = CheckType(&declared[i], p.spec);
-    Dwarf_Attribute loc;
-    if (problem.empty()) {
-      if (!located || !dwarf_attr(located, DW_AT_location, &loc))
-        problem = "has no location in the debug information (optimised out)";
-      else
-        LocationAt(&loc, ra, &p.pieces, &problem);
-    }
-    if (problem.empty() && p.pieces.back().size != 0) {
-      std::size_t described = 0;
-      for (const Piece& piece : p.pieces) described += piece.size;
-      if (described < p.spec.size)
-        problem = "is partly optimised out at the hook (DWARF describes " +
-                  std::to_string(described) + " of its " + std::to_string(p.spec.size) +
-                  " bytes)";
-    }
-    if (problem.empty() && p.spec.kind == ArgSpec::kIndirect &&
-        (p.pieces.size() != 1 || p.pieces[0].size != 0)) {
-      problem = "is passed by invisible reference but described in pieces";
-    }
-    if (!problem.empty()) {
-      *why = p.label + " " + problem;
-      return nullptr;
-    }
-    if (p.spec.kind == ArgSpec::kValue) {
-      offset = (offset + p.spec.align - 1) / p.spec.align * p.spec.align;
-      p.offset = offset;
-      offset += p.spec.size;
-    }
-    plan->params.push_back(std::move(p));
-  }
-  if (n > ArgsCall::kMaxArgs || offset > ArgsCall::kMaxBytes) {
-    *why = "its arguments exceed what the hook can carry (" +
-           std::to_string(ArgsCall::kMaxArgs) + " arguments, " +
-           std::to_string(ArgsCall::kMaxBytes) + " bytes of values)";
+  if (!PlanParams(plan.get(), declared, concrete, has_origin, specs, member, ra, why))
     return nullptr;
-  }
   return plan;
-}
-
-bool CygArgsRead(const void* opaque, const CygFrame& frame, ArgsCall* out,
-                 std::string* why) {
-  const Plan& plan = *static_cast<const Plan*>(opaque);
-  if (frame.pc != plan.ra) {
-    *why = "the hook ran from another place than the one the debug information was read for";
-    return false;
-  }
-  Evaluator ev(plan, frame);
-  for (std::size_t i = 0; i < plan.params.size(); ++i) {
-    const Param& p = plan.params[i];
-    std::string problem;
-    bool ok = true;
-    if (p.spec.kind == ArgSpec::kIndirect) {
-      Located loc;
-      ok = ev.Eval(p.pieces[0].expr, &loc, &problem);
-      if (ok && loc.kind != Located::kMemory) {
-        ok = false;
-        problem = "is passed by invisible reference but not described as memory";
-      }
-      if (ok) out->ptr[i] = reinterpret_cast<void*>(static_cast<std::uintptr_t>(loc.value));
-    } else {
-      unsigned char scratch[ArgsCall::kMaxBytes];
-      unsigned char* to = p.spec.kind == ArgSpec::kValue ? out->bytes + p.offset : scratch;
-      std::size_t at = 0;
-      for (const Piece& piece : p.pieces) {
-        std::size_t size = piece.size ? piece.size : p.spec.size - at;
-        if (at + size > p.spec.size) {
-          ok = false;
-          problem = "has more pieces in the debug information than bytes in its type";
-          break;
-        }
-        Located loc;
-        if (piece.expr.empty()) {  // an optimised-out piece
-          ok = false;
-          problem = "is partly optimised out at the hook";
-          break;
-        }
-        if (!ev.Eval(piece.expr, &loc, &problem) || !Fetch(loc, to + at, size, &problem)) {
-          ok = false;
-          break;
-        }
-        at += size;
-      }
-      if (ok && at < p.spec.size) {  // the pieces DWARF gives end early
-        ok = false;
-        problem = "is partly optimised out at the hook (DWARF describes " +
-                  std::to_string(at) + " of its " + std::to_string(p.spec.size) + " bytes)";
-      }
-      if (ok && p.spec.kind == ArgSpec::kReference) {
-        void* target;
-        std::memcpy(&target, scratch, sizeof target);
-        out->ptr[i] = target;
-      } else if (ok) {
-        out->ptr[i] = to;
-      }
-    }
-    if (!ok) {
-      *why = p.label + " " + problem;
-      return false;
-    }
-  }
-  return true;
 }
 
 }  // namespace internal
