@@ -217,10 +217,6 @@ std::string RegistrationName(const void* fn, const std::string& what,
   return name + sig.pretty_params();
 }
 
-std::string At(const char* file, int line) {
-  return std::string(file) + ":" + std::to_string(line);
-}
-
 // A second REGISTER of code that is registered already: the same function
 // again (fine where `reuse`), or other code folded into it, which one mock
 // cannot tell apart.
@@ -229,7 +225,7 @@ Registration* RegisteredAgain(Session& s, Registration* existing, const std::str
                               const SignatureInfo& sig, const char* file, int line,
                               bool reuse) {
   if (*existing->signature != *sig.signature) {
-    throw UsageError("MockItNow: " + name + " at " + At(file, line) +
+    throw UsageError("MockItNow: " + name + " at " + Loc({file, line}) +
                      " names the same code as " + existing->name + " registered at " +
                      Loc(existing->loc) +
                      " with a different signature (identical code folding, or a "
@@ -239,7 +235,7 @@ Registration* RegisteredAgain(Session& s, Registration* existing, const std::str
   if (!what.empty() && !existing->text.empty() &&
       UnqualifiedName(what) != UnqualifiedName(existing->text) &&
       LookupCodeSymbol(info.entry, &code) && !code.aliases.empty()) {
-    throw UsageError("MockItNow: " + name + " at " + At(file, line) +
+    throw UsageError("MockItNow: " + name + " at " + Loc({file, line}) +
                      " is the same code as " + existing->name + " registered at " +
                      Loc(existing->loc) +
                      ": identical code folding (gcc -fipa-icf, or the linker's "
@@ -264,12 +260,12 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   std::string what = text ? text : "";
   if (!fn) {
     throw UsageError("MockItNow: cannot register " + (what.empty() ? "function" : what) +
-                     " at " + At(file, line) + ": " +
+                     " at " + Loc({file, line}) + ": " +
                      (error.empty() ? "the function address is null" : error));
   }
   const std::string name = RegistrationName(fn, what, sig);
   const std::string cannot = "MockItNow: cannot mock " + name + " (registered at " +
-                             At(file, line) + "): ";
+                             Loc({file, line}) + "): ";
   EntryInfo info = DecodeEntry(fn);
   if (!info.site)
     throw UsageError(cannot + info.error + ForeignModuleHint(info.entry ? info.entry : fn));
