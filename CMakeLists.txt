@@ -50,6 +50,11 @@ target_include_directories(MockItNow PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(MockItNow PUBLIC cxx_std_17)
+# The headers give each mocked signature the typed ends of this backend only
+# (MockItNow/internal/backend.h): consumers see the same choice.
+if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+  target_compile_definitions(MockItNow PUBLIC MOCKITNOW_BACKEND_INSTRUMENT_FUNCTIONS)
+endif()
 target_link_libraries(MockItNow PUBLIC ${CMAKE_DL_LIBS} ${MOCKITNOW_PLATFORM_LIBS})
 if(MOCKITNOW_LIBDW_INCLUDE)
   target_include_directories(MockItNow PRIVATE ${MOCKITNOW_LIBDW_INCLUDE})

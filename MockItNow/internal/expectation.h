@@ -280,7 +280,7 @@ class TypedExpectation
   // the program when the call is made from a destructor or a noexcept
   // function. A backend that cannot read the arguments (`args` null) has
   // nothing to call the real function with: its hook asks kCanMakeUpResult and
-  // AnswersWithoutArgs() first and lets the body run (Trampoline::Decide),
+  // AnswersWithoutArgs() first and lets the body run (the instrument-functions backend's Decide),
   // so the throw below is never reached from it.
   static R Unanswered(Registration* reg, ArgsRef* args = nullptr) {
     if constexpr (std::is_void_v<R>) {

@@ -25,6 +25,8 @@ namespace internal {
 
 class Session;
 class ExpectationBase;
+// Defined by the backend that has any (internal/backend/); opaque elsewhere.
+struct BackendEnds;
 
 enum class Phase { kSetup, kRecord, kReplay, kDone };
 
@@ -90,15 +92,11 @@ struct Registration {
   SourceLoc loc;
   unsigned calls = 0;                  // calls seen while registered
   std::unique_ptr<ExpectationBase> default_behaviour;
-  // Backends whose hook cannot read the arguments (instrument-functions on
-  // x86-64): decide in the hook, then resume the caller in `no_args_target`.
-  int (*no_args_decide)(Registration*) = nullptr;
-  void* no_args_target = nullptr;
-  // The same backend where debug information says where the arguments are
-  // (x86-64 DWARF): the hook copies them (ThreadState::args_call) and
-  // resumes the caller in `args_target`, which calls the typed handler.
-  void* args_target = nullptr;
-  std::shared_ptr<const void> args_plan;  // the backend's per-function plan
+  // What the backend needs of the signature beyond `target` (null for
+  // fentry; internal/backend/) and its own per-function state, opaque here
+  // (instrument-functions: where the arguments are at its hook).
+  const BackendEnds* backend_ends = nullptr;
+  std::shared_ptr<const void> backend_state;
   // Why this function's arguments were not read (empty: the generic reason).
   std::string args_unread;
   bool backend_reported = false;       // a backend warning was given once
@@ -112,8 +110,7 @@ struct Registration {
   std::string inlined_hint;
 };
 
-// How the typed layer wants one parameter (`this` included) handed over by a
-// backend that reads arguments from debug information.
+// How one parameter (`this` included) is passed, as the typed layer sees it.
 struct ArgSpec {
   enum Kind : unsigned char {
     kValue,     // the bytes of the value: copied
@@ -123,15 +120,6 @@ struct ArgSpec {
   Kind kind;
   std::size_t size;   // sizeof the parameter's (decayed) type
   std::size_t align;
-};
-
-// Arguments read in the hook, waiting for the typed target (ThreadState).
-struct ArgsCall {
-  static constexpr std::size_t kMaxArgs = 16;   // `this` included
-  static constexpr std::size_t kMaxBytes = 256; // copied values, aligned
-  Registration* reg = nullptr;
-  void* ptr[kMaxArgs] = {};  // each parameter's object (into `bytes` for kValue)
-  alignas(16) unsigned char bytes[kMaxBytes] = {};
 };
 
 // What an expectation does when it is chosen.
@@ -252,12 +240,11 @@ struct SignatureInfo {
   // The convention passes arguments in registers (i386 regparm, fastcall,
   // thiscall), so a hook that runs after the prologue cannot read them.
   bool register_args;
-  int (*no_args_decide)(Registration*);
-  void* no_args_target;
-  // For backends that read arguments from debug information.
+  // How each parameter is passed, for the debug-information checks and the
+  // backends that read arguments themselves.
   const ArgSpec* arg_specs;        // one per parameter, `this` first
   std::size_t arg_count;           // including `this`
-  void* args_target;
+  const BackendEnds* backend_ends; // see Registration
 };
 
 // Why the arguments of `reg` could not be read, for messages.

@@ -11,6 +11,7 @@
 #include <type_traits>
 #include <typeinfo>
 
+#include "MockItNow/internal/backend.h"
 #include "MockItNow/internal/core.h"
 #include "MockItNow/internal/fn_traits.h"
 #include "MockItNow/internal/trampoline.h"
@@ -55,11 +56,9 @@ SignatureInfo MakeSignatureInfo() {
                        (CC == CallConv::kRegparm1 || CC == CallConv::kRegparm2 ||
                         CC == CallConv::kRegparm3 || CC == CallConv::kFastcall ||
                         CC == CallConv::kThiscall);
-  info.no_args_decide = &Tr::TrampolineT::Decide;
-  info.no_args_target = reinterpret_cast<void*>(&Tr::TrampolineT::Finish);
   info.arg_specs = Tr::TrampolineT::kSpecs;
   info.arg_count = Tr::kArity + (Tr::kMember ? 1 : 0);
-  info.args_target = reinterpret_cast<void*>(&Tr::TrampolineT::FinishWithArgs);
+  info.backend_ends = EndsOf(static_cast<typename Tr::TrampolineT*>(nullptr));
   return info;
 }
 

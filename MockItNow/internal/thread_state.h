@@ -6,7 +6,6 @@
 #define MOCKITNOW_INTERNAL_THREAD_STATE_H_
 
 #include <cstddef>
-#include <exception>
 
 #include "MockItNow/internal/model.h"
 
@@ -35,9 +34,6 @@ struct ThreadState {
   // handlers nested deeper than kHandoffs in the window); the Mocker's end
   // reports them.
   unsigned handoff_overflow = 0;
-  // The -finstrument-functions backend hands the pin on through here from
-  // its hook to the typed target it resumes (TakePin).
-  Registration* pin = nullptr;
   RecordScopeState* record_scope = nullptr;
   void* mocker = nullptr;           // the Mocker owning `session`
   // Hooks that run inside the body (instrument-functions, site == entry):
@@ -46,15 +42,6 @@ struct ThreadState {
   // The registration whose real body this thread is running (call-through),
   // innermost; its own calls into its clones are not a bypass.
   const Registration* running = nullptr;
-  // Decided in the hook, performed by the no-argument target.
-  struct NoArgsCall {
-    Registration* reg = nullptr;
-    ExpectationBase* chosen = nullptr;
-    bool record = false;
-    std::exception_ptr error;
-    Registration* pin = nullptr;  // held until Finish (see TakePin)
-  } no_args;
-  ArgsCall args_call;
 };
 // Inline so trampolines reach it without a call: constant-initialised and
 // trivially destructible, so no guard and no TLS wrapper function.
@@ -89,14 +76,8 @@ inline ThreadState::Handoff PopHandoff(ThreadState& ts) {
   return h;
 }
 
-// The in_flight count the -finstrument-functions hook holds for this call,
-// if any (null for a call on the session's own thread); PinScope releases it.
-inline Registration* TakePin() {
-  ThreadState& ts = TS();
-  Registration* reg = ts.pin;
-  ts.pin = nullptr;
-  return reg;
-}
+// Gives back a registration's in_flight count (InterceptAllThreads) when
+// the mock has finished.
 class PinScope {
  public:
   explicit PinScope(Registration* reg) : reg_(reg) {}

@@ -1,5 +1,4 @@
-// The function the thunk jumps to, one per mocked signature, and the typed
-// ends of the backends whose hook cannot call it directly.
+// The function the thunk jumps to, one per mocked signature.
 //
 // The thunk jumps to Trampoline<...>::Call with the caller's registers and
 // stack untouched, and Call has exactly the mocked function's signature, so
@@ -9,10 +8,7 @@
 #ifndef MOCKITNOW_INTERNAL_TRAMPOLINE_H_
 #define MOCKITNOW_INTERNAL_TRAMPOLINE_H_
 
-#include <algorithm>
-#include <cstring>
 #include <memory>
-#include <mutex>
 #include <type_traits>
 #include <utility>
 
@@ -51,99 +47,9 @@ struct Trampoline : ConvEntry<C, Trampoline<C, IsMember, R, P...>, R, P...> {
     return static_cast<Expectation*>(chosen)->Perform(args);
   }
 
-  // Backends whose hook cannot read the arguments: the hook asks Decide
-  // (0 = run the real body, 1 = resume the caller in Finish, which has the
-  // return type of the mocked function, so the compiler returns the value).
-  static int Decide(Registration* reg) {
-    ThreadState& ts = TS();
-    ts.no_args = {};
-    ts.no_args.reg = reg;
-    ts.no_args.pin = TakePin();  // released by Finish, or here for 0
-    try {
-      GuardScope guard;
-      Session* s = reg->session;
-      auto lock = s->LockForCall();
-      if (s->phase() == Phase::kRecord) {
-        auto e = std::make_unique<Expectation>(reg);
-        e->MarkArgsUnknown();
-        s->AddRecorded(std::move(e));
-        ts.no_args.record = true;
-        return 1;
-      }
-      ++reg->calls;
-      Expectation* chosen = static_cast<Expectation*>(s->Select(reg, nullptr, &Expectation::PrintArgs));
-      if (chosen && chosen->RunsOriginal()) {
-        chosen->CountWithoutArgs();
-        PinScope done(ts.no_args.pin);
-        ts.no_args.pin = nullptr;
-        return 0;
-      }
-      if constexpr (!Expectation::kCanMakeUpResult) {
-        // No value to return and no arguments to call the body with from
-        // here: the hook lets the body run, which is the real function
-        // (throwing would end the program in a destructor or noexcept code).
-        if (!chosen || !chosen->AnswersWithoutArgs()) {
-          if (chosen) chosen->CountWithoutArgs();
-          s->ReportUsage(Expectation::NoValueMessage(reg) + "; the real function ran instead",
-                         reg->loc.file.c_str(), reg->loc.line);
-          PinScope done(ts.no_args.pin);
-          ts.no_args.pin = nullptr;
-          return 0;
-        }
-      }
-      ts.no_args.chosen = chosen;
-    } catch (...) {
-      ts.no_args.error = std::current_exception();
-    }
-    return 1;
-  }
-  static R Finish() {
-    ThreadState& ts = TS();
-    ThreadState::NoArgsCall call = std::move(ts.no_args);
-    ts.no_args = {};
-    // The hook raised the guard for the way here (cyg-x86.cpp, Enter): a
-    // signal handler's mocked call could otherwise overwrite ts.no_args.
-    ts.guard = false;
-    PinScope pin(call.pin);
-    GuardScope guard;
-    if (call.error) std::rethrow_exception(call.error);
-    if (call.record) return Expectation::RecordResult(call.reg);
-    if (!call.chosen) return Expectation::Unanswered(call.reg);
-    return static_cast<Expectation*>(call.chosen)->PerformWithoutArgs();
-  }
-
-  // The same backends where the hook could read the arguments (debug
-  // information): it left each parameter's object in ts.args_call and
-  // resumed the caller here, so this runs as if the caller had called Call.
-  static R FinishWithArgs() {
-    return FinishWithArgsImpl(std::make_index_sequence<sizeof...(P)>{});
-  }
-  template <std::size_t... Is>
-  static R FinishWithArgsImpl(std::index_sequence<Is...>) {
-    // Copied first: an Invoke() or call-through may mock another call.
-    ArgsCall& from = TS().args_call;
-    Registration* reg = from.reg;
-    from.reg = nullptr;
-    alignas(16) unsigned char bytes[ArgBytes() ? ArgBytes() : 1];
-    void* ptr[sizeof...(P) ? sizeof...(P) : 1];
-    std::memcpy(bytes, from.bytes, std::min(ArgBytes(), sizeof from.bytes));
-    // The backend reads no more than kMaxArgs arguments (it refuses such a
-    // signature at registration), so neither does this.
-    constexpr std::size_t kRead = std::min(sizeof...(P), ArgsCall::kMaxArgs);
-    for (std::size_t i = 0; i < kRead; ++i) {
-      auto* p = static_cast<unsigned char*>(from.ptr[i]);
-      const bool copied = p >= from.bytes && p < from.bytes + sizeof from.bytes;
-      ptr[i] = copied ? bytes + (p - from.bytes) : p;
-    }
-    (void)ptr;
-    const ThreadState::Handoff handoff{reg, TakePin()};
-    // Taken: the guard the hook raised for the way here comes down (see Finish).
-    TS().guard = false;
-    return Handle(handoff, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
-  }
-
-  // How FinishWithArgs wants each parameter; the backend copies kValue ones
-  // into ArgsCall::bytes in this order, each aligned.
+  // How each parameter (`this` first) is passed: checked against the debug
+  // information at registration, and how the instrument-functions backend
+  // copies arguments (internal/backend/instrument_functions.h).
   template <class T>
   static constexpr ArgSpec SpecOf() {
     using D = Decay<T>;
@@ -161,14 +67,6 @@ struct Trampoline : ConvEntry<C, Trampoline<C, IsMember, R, P...>, R, P...> {
     }
   }
   static constexpr ArgSpec kSpecs[sizeof...(P) ? sizeof...(P) : 1] = {SpecOf<P>()...};
-  static constexpr std::size_t ArgBytes() {
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < sizeof...(P); ++i) {
-      if (kSpecs[i].kind != ArgSpec::kValue) continue;
-      n = (n + kSpecs[i].align - 1) / kSpecs[i].align * kSpecs[i].align + kSpecs[i].size;
-    }
-    return n;
-  }
 };
 
 }  // namespace internal

@@ -290,9 +290,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->text = what;
   reg->signature = sig.signature;
   reg->is_noexcept = sig.is_noexcept;
-  reg->no_args_decide = sig.no_args_decide;
-  reg->no_args_target = sig.no_args_target;
-  reg->args_target = sig.args_target;
+  reg->backend_ends = sig.backend_ends;
   reg->session = this;
   reg->loc = {file, line};
   PrepareRegistration(reg.get(), sig);

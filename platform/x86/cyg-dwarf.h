@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "MockItNow/internal/backend/instrument_functions.h"  // ArgsCall
 #include "MockItNow/internal/core.h"
 
 namespace MockItNow {

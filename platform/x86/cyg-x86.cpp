@@ -43,6 +43,7 @@
 #include <string>
 
 #include "MockItNow/MockItNow.h"
+#include "MockItNow/internal/backend/instrument_functions.h"
 #include "MockItNow/internal/platform.h"
 #include "platform/x86/code-x86.h"
 #include "platform/x86/cyg-dwarf.h"
@@ -80,7 +81,7 @@ bool IsHook(const Byte* target, const Byte* hook, SafeReader& mem) {
 
 struct Walk {
   std::uintptr_t ra;  // the hook's return address: an IP inside this_fn
-  int state = 0;      // 0: looking for this_fn, 1: next is the caller, 2: done
+  enum Stage { kFindingThisFn, kNextIsCaller, kFoundCaller } stage = kFindingThisFn;
   int depth = 0;
   std::uintptr_t regs[16];
   CygFrame frame;  // this_fn at the hook call (for reading its arguments)
@@ -88,9 +89,9 @@ struct Walk {
 
 _Unwind_Reason_Code Step(struct _Unwind_Context* ctx, void* arg) {
   Walk* w = static_cast<Walk*>(arg);
-  if (w->state == 0) {
+  if (w->stage == Walk::kFindingThisFn) {
     if (_Unwind_GetIP(ctx) == w->ra) {
-      w->state = 1;
+      w->stage = Walk::kNextIsCaller;
       w->frame.pc = w->ra;
       w->frame.sp = _Unwind_GetCFA(ctx);  // see below: this_fn's stack pointer
       for (unsigned i = 0; i < mockitnow_cyg_nregs; ++i)
@@ -106,7 +107,7 @@ _Unwind_Reason_Code Step(struct _Unwind_Context* ctx, void* arg) {
     w->regs[i] = _Unwind_GetGR(ctx, mockitnow_cyg_dwarf_regs[i]);
   w->regs[mockitnow_cyg_nregs] = _Unwind_GetCFA(ctx);
   w->frame.cfa = w->regs[mockitnow_cyg_nregs];
-  w->state = 2;
+  w->stage = Walk::kFoundCaller;
   return _URC_END_OF_STACK;
 }
 
@@ -121,13 +122,14 @@ void ReportOnce(Registration* reg, MakeMessage make) {
 }
 
 // The re-entrancy guard stays up from the hand-off until the resumed
-// function has taken what it needs from ThreadState (ts.pin, ts.args_call,
-// ts.no_args: one slot each, not a stack): a signal handler that lands in
-// that window and calls a mocked function runs the real one (the rule for
-// handlers inside MockItNow's own code) instead of overwriting them. Every
-// return below lowers it (WindowClosed); of the resumed targets, Finish and
-// FinishWithArgs lower it (internal/trampoline.h), and the i386 trampoline path lowers it
-// here, its hand-off being on the stack PushHandoff keeps.
+// function has taken what it needs from CygTS() (pin, args_call, no_args:
+// one slot each, not a stack): a signal handler that lands in that window
+// and calls a mocked function runs the real one (the rule for handlers
+// inside MockItNow's own code) instead of overwriting them. Every return
+// below lowers it (WindowClosed); of the resumed targets, Finish and
+// FinishWithArgs lower it (internal/backend/instrument_functions.h), and
+// the i386 trampoline path lowers it here, its hand-off being on the stack
+// PushHandoff keeps.
 struct WindowClosed {
   ThreadState& ts;
   bool armed = true;
@@ -135,6 +137,56 @@ struct WindowClosed {
     if (armed) ts.guard = false;
   }
 };
+
+// Whether this hook call is one the mock takes: the registered function's
+// own frame, not the call-through's entry, an inlined copy or a frame the
+// unwinder cannot leave. Otherwise the hook returns and the body runs.
+bool TakesThisCall(Registration* reg, void* ra, Walk* w) {
+  ThreadState& ts = TS();
+  if (ts.bypass == reg->entry) {  // call-through: this entry runs the real body
+    ts.bypass = nullptr;
+    return false;
+  }
+  void* here = _Unwind_FindEnclosingFunction(ra);
+  if (here != reg->entry) {
+    // An inlined (or cloned) copy of the function: nothing to return from.
+    ReportOnce(reg, [&] {
+      return "MockItNow: a copy of " + reg->name + " inlined or cloned into the "
+             "function at " + Hex(here) + " ran for real: the mock cannot take "
+             "calls that do not reach the function's own code. Keep it out of "
+             "line (MOCKITNOW_MOCKABLE: noinline, weak) or move its callers to "
+             "another translation unit";
+    });
+    return false;
+  }
+  w->ra = reinterpret_cast<std::uintptr_t>(ra);
+  _Unwind_Backtrace(&Step, w);
+  if (w->stage != Walk::kFoundCaller) {
+    ReportOnce(reg, [&] {
+      return "MockItNow: cannot unwind from the hook in " + reg->name +
+             " to its caller (no unwind information?); the call ran for real. "
+             "Build the code under test with -fasynchronous-unwind-tables";
+    });
+    return false;
+  }
+  return true;
+}
+
+// x86-64, where the debug information says where the arguments are: copies
+// them for FinishWithArgs, or says why not (kept for the messages).
+bool ReadArguments(Registration* reg, const Walk& w) {
+  if (!reg->backend_state) return false;
+  GuardScope guard;  // the message may run instrumented inline code
+  std::string why;
+  ArgsCall& to = CygTS().args_call;
+  if (CygArgsRead(reg->backend_state.get(), w.frame, &to, &why)) {
+    to.reg = reg;
+    return true;
+  }
+  auto lock = reg->session->LockForCall();
+  reg->args_unread = why;
+  return false;
+}
 
 __attribute__((noinline)) void Enter(void* fn, void* ra) {
   void* target = mockitnow_dispatch(fn, nullptr);
@@ -144,65 +196,27 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   WindowClosed closed{ts};
   const ThreadState::Handoff handoff = PopHandoff(ts);
   Registration* reg = handoff.reg;
-  ts.pin = handoff.pin;  // to Decide or FinishWithArgs, or released below
-  if (ts.bypass == reg->entry) {  // call-through: this entry runs the real body
-    PinScope done(TakePin());
-    ts.bypass = nullptr;
-    return;
-  }
-  void* here = _Unwind_FindEnclosingFunction(ra);
-  if (here != reg->entry) {
-    // An inlined (or cloned) copy of the function: nothing to return from.
-    PinScope done(TakePin());
-    ReportOnce(reg, [&] {
-      return "MockItNow: a copy of " + reg->name + " inlined or cloned into the "
-             "function at " + Hex(here) + " ran for real: the mock cannot take "
-             "calls that do not reach the function's own code. Keep it out of "
-             "line (MOCKITNOW_MOCKABLE: noinline, weak) or move its callers to "
-             "another translation unit";
-    });
-    return;
-  }
+  CygTS().pin = handoff.pin;  // to Decide or FinishWithArgs, or released below
   Walk w;
-  w.ra = reinterpret_cast<std::uintptr_t>(ra);
-  _Unwind_Backtrace(&Step, &w);
-  if (w.state != 2) {
+  if (!TakesThisCall(reg, ra, &w)) {
     PinScope done(TakePin());
-    ReportOnce(reg, [&] {
-      return "MockItNow: cannot unwind from the hook in " + reg->name +
-             " to its caller (no unwind information?); the call ran for real. "
-             "Build the code under test with -fasynchronous-unwind-tables";
-    });
     return;
   }
-  if (!mockitnow_cyg_stack_args) {
-    if (reg->args_plan) {
-      bool read;
-      {
-        GuardScope guard;  // the message may run instrumented inline code
-        std::string why;
-        read = CygArgsRead(reg->args_plan.get(), w.frame, &ts.args_call, &why);
-        if (!read) {
-          Session* s = reg->session;
-          auto lock = s->LockForCall();
-          reg->args_unread = why;
-        }
-      }
-      if (read) {
-        ts.args_call.reg = reg;
-        closed.armed = false;  // FinishWithArgs lowers the guard
-        mockitnow_cyg_resume(w.regs, reg->args_target);
-      }
-    }
-    if (reg->no_args_decide(reg) == 0) return;  // call the original: run the body
-    target = reg->no_args_target;
-    closed.armed = false;  // Finish lowers the guard
-  } else {
+  if (mockitnow_cyg_stack_args) {
+    // i386: the arguments are at the CFA, as the ordinary trampoline wants them.
     PushHandoff(ts, reg, TakePin());  // the typed trampoline pops it (just freed)
     ts.guard = false;                 // nested hand-offs are safe on that stack
     closed.armed = false;
+    mockitnow_cyg_resume(w.regs, target);
   }
-  mockitnow_cyg_resume(w.regs, target);
+  const BackendEnds& ends = *reg->backend_ends;
+  if (ReadArguments(reg, w)) {
+    closed.armed = false;  // FinishWithArgs lowers the guard
+    mockitnow_cyg_resume(w.regs, ends.args_target);
+  }
+  if (ends.decide(reg) == 0) return;  // call the original: run the body
+  closed.armed = false;  // Finish lowers the guard
+  mockitnow_cyg_resume(w.regs, ends.no_args_target);
 }
 
 // The return address of the call to __cyg_profile_func_enter close to the
@@ -276,9 +290,9 @@ void PrepareRegistration(Registration* reg, const SignatureInfo& sig) {
   SafeReader mem;
   const Byte* ra = FindHookCall(reg->entry, mem);
   std::string why;
-  reg->args_plan = CygArgsPlan(reg->entry, ra, sig.arg_specs, sig.arg_count,
-                               sig.is_member, &why);
-  if (!reg->args_plan) reg->args_unread = why;
+  reg->backend_state = CygArgsPlan(reg->entry, ra, sig.arg_specs, sig.arg_count,
+                                   sig.is_member, &why);
+  if (!reg->backend_state) reg->args_unread = why;
 }
 
 // No thunk to configure: nothing saves vector registers in this backend.
@@ -302,6 +316,12 @@ void UnbindFast(const unsigned char*, const Registration*) {}
 FastSlot* FastSlots() { return nullptr; }
 
 std::string RefuseSignature(const SignatureInfo& sig) {
+  if (!sig.backend_ends) {
+    return "its translation unit was compiled without this backend's typed ends "
+           "(MOCKITNOW_BACKEND_INSTRUMENT_FUNCTIONS is not defined there, but the "
+           "library is built with MOCKITNOW_BACKEND=instrument-functions): link the "
+           "test to the MockItNow::MockItNow target, which defines it";
+  }
   if (mockitnow_cyg_stack_args) {  // i386: the hidden pointer is on the stack
     if (sig.register_args) {
       return "its calling convention (regparm, fastcall or thiscall) passes arguments "

@@ -32,6 +32,11 @@ mockitnow_add_gtest(test_cyg_backend
 target_include_directories(test_cyg_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
   target_compile_definitions(test_cyg_backend PRIVATE MOCKITNOW_TEST_CYG=1)
+  mockitnow_add_gtest(test_cyg_without_ends
+    SOURCES test_cyg_without_ends.cpp
+    LIBS mockitnow_cyg_cut
+    LABELS "unit;cyg")
+  target_include_directories(test_cyg_without_ends PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 else()
   target_compile_definitions(test_cyg_backend PRIVATE MOCKITNOW_TEST_CYG=0)
 endif()

@@ -328,8 +328,8 @@ TEST(CygThreads, OtherThreadsRunForRealByDefault) {
 
 namespace {
 std::atomic<long> g_handled{0}, g_handler_real{0}, g_handler_wrong{0};
-// Alternates between a function whose arguments the hook reads (ts.args_call
-// on x86-64) and one it cannot read them for (-g0: ts.no_args), the two
+// Alternates between a function whose arguments the hook reads (CygTS().args_call
+// on x86-64) and one it cannot read them for (-g0: CygTS().no_args), the two
 // one-slot hand-offs of this backend. A handler landing inside MockItNow's
 // own code runs the real function: the rule, counted apart.
 void CallMockedInHandler(int) {

@@ -84,3 +84,8 @@ __attribute__((always_inline)) int FirstByte(const char* s) { return s[0] * 3; }
 namespace CygCallers {
 int FirstBytes(const char* s) { return Cyg::FirstByte(s) + Cyg::FirstByte(s + 1); }
 }  // namespace CygCallers
+
+// Last in the file: the inlining tests name line numbers above.
+namespace Cyg {
+unsigned char Halve(unsigned char x) { return x / 2; }
+}  // namespace Cyg

@@ -45,6 +45,8 @@ long Sum8(long a, long b, long c, long d, long e, long f, long g, long h);
 double Doubles9(double a, double b, double c, double d, double e, double f,
                 double g, double h, double y);  // a + ... + h + 100 * y
 int Ignores(int used, int unused);  // used * 3: `unused` is optimised out
+// Only test_cyg_without_ends registers this signature (see there why).
+unsigned char Halve(unsigned char x);  // x / 2
 
 class Counter {
  public:
