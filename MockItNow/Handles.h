@@ -17,6 +17,7 @@
 #include "MockItNow/Reporter.h"
 #include "MockItNow/internal/core.h"
 #include "MockItNow/internal/typed.h"
+#include "MockItNow/internal/verbs.h"
 
 namespace MockItNow {
 
@@ -25,7 +26,7 @@ using internal::TypeTag;
 // Settings on one expectation, whatever its signature (what RECORD returns).
 //
 //   EXPECT_RETURN(db.Query("users", nullptr), 3).IgnoreArg(1).Times(2);
-class CallHandle {
+class CallHandle : public internal::CommonVerbs<CallHandle> {
  public:
   explicit CallHandle(internal::ExpectationBase* e) : e_(e) {}
 
@@ -53,42 +54,22 @@ class CallHandle {
     if (e_) e_->SetOutErased(index, std::any(internal::Decay<V>(std::move(value))));
     return *this;
   }
+  // The direct API's spelling of SetOut (EXPECT_CALL(...).SetArg<1>(v)).
+  template <std::size_t I, class V>
+  CallHandle& SetArg(V value) {
+    return SetOut(I, std::move(value));
+  }
   // Return `value` (checked against the function's return type).
   template <class V>
   CallHandle& Return(V value) {
     if (e_) e_->SetReturnErased(std::any(internal::Decay<V>(std::move(value))));
     return *this;
   }
-  template <class E>
-  CallHandle& Throw(E exception) {
-    if (e_) e_->SetThrow(std::make_exception_ptr(std::move(exception)));
-    return *this;
-  }
-  // Run the real function when this call is replayed.
-  CallHandle& CallOriginal() {
-    if (e_) e_->SetCallOriginal();
-    return *this;
-  }
-  // How many times this call may be made (internal::Cardinality):
-  //   EXPECT_RETURN(queue.Pop(), 0).AtLeast(1).AtMost(3);
-  CallHandle& Times(unsigned n) {
-    if (e_) e_->times.Exactly(n);
-    return *this;
-  }
-  CallHandle& AtLeast(unsigned n) {
-    if (e_) e_->times.AtLeast(n);
-    return *this;
-  }
-  CallHandle& AtMost(unsigned n) {
-    if (e_) e_->times.AtMost(n);
-    return *this;
-  }
-  CallHandle& AnyNumber() {
-    if (e_) e_->times.AnyNumber();
-    return *this;
-  }
+  // Throw, CallOriginal, Times, AtLeast, AtMost, AnyNumber: internal/verbs.h.
+
   bool valid() const { return e_ != nullptr; }
   internal::ExpectationBase* get() const { return e_; }
+  internal::ExpectationBase* VerbTarget() const { return e_; }
 
  protected:
   internal::ExpectationBase* e_;
@@ -178,13 +159,10 @@ class Registered {
 
  private:
   E& Default() {
-    if (!reg_->default_behaviour) {
-      auto e = std::make_unique<E>(reg_);
-      e->AnyNumber();
-      e->set_loc(reg_->loc);
-      reg_->default_behaviour = std::move(e);
-    }
-    return static_cast<E&>(*reg_->default_behaviour);
+    return static_cast<E&>(internal::DefaultBehaviour(
+        reg_, [](internal::Registration* reg) -> std::unique_ptr<internal::ExpectationBase> {
+          return std::make_unique<E>(reg);
+        }));
   }
   internal::Registration* reg_;
 };

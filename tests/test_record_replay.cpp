@@ -107,6 +107,20 @@ TEST(RecordReplay, OutParametersThroughSetOut) {
   REPLAY { EXPECT_EQ(Callers::Area("a"), 21); }
 }
 
+// The record handle takes the direct API's spelling too (one set of verbs).
+TEST(RecordReplay, OutParametersThroughSetArgAsInTheDirectApi) {
+  MockItNow::Mocker mocker;
+  REGISTER(Basics::ReadSize);
+  RECORD {
+    int w = 0, h = 0;
+    EXPECT_RETURN(Basics::ReadSize("a", &w, &h), true).SetArg<1>(4).SetArg<2>(5).Times(2);
+  }
+  REPLAY {
+    EXPECT_EQ(Callers::Area("a"), 20);
+    EXPECT_EQ(Callers::Area("a"), 20);
+  }
+}
+
 TEST(RecordReplay, IgnoredArgumentMatchesAnything) {
   MockItNow::Mocker mocker;
   REGISTER(Basics::Add);

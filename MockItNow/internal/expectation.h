@@ -21,6 +21,7 @@
 #include "MockItNow/internal/fn_traits.h"
 #include "MockItNow/internal/return_value.h"
 #include "MockItNow/internal/values.h"
+#include "MockItNow/internal/verbs.h"
 
 namespace MockItNow {
 namespace internal {
@@ -29,7 +30,8 @@ namespace internal {
 // `this`. C: the calling convention (call-through calls the body with it).
 template <CallConv C, bool IsMember, class R, class... P>
 class TypedExpectation
-    : public ArgsExpectation<TypedExpectation<C, IsMember, R, P...>, IsMember, P...> {
+    : public ArgsExpectation<TypedExpectation<C, IsMember, R, P...>, IsMember, P...>,
+      public CommonVerbs<TypedExpectation<C, IsMember, R, P...>> {
   using Base = ArgsExpectation<TypedExpectation, IsMember, P...>;
   using Base::capture_;
   using Base::captured_;
@@ -50,8 +52,7 @@ class TypedExpectation
 
   explicit TypedExpectation(Registration* reg) : Base(reg) {}
 
-  // ----- direct API (also reachable from a typed CallHandle); With,
-  // MatchArg and OnObject are in ArgsExpectation -----
+  // ----- direct API; With, MatchArg and OnObject are in ArgsExpectation -----
 
   template <class V>
   TypedExpectation& Return(V&& v) {
@@ -66,11 +67,6 @@ class TypedExpectation
       if constexpr (Returnable<R, V>()) ret_.Set(std::forward<V>(v));
       action_ = ActionKind::kReturn;
     }
-    return *this;
-  }
-  template <class E>
-  TypedExpectation& Throw(E e) {
-    this->SetThrow(std::make_exception_ptr(std::move(e)));
     return *this;
   }
   template <class F>
@@ -89,10 +85,6 @@ class TypedExpectation
     action_ = ActionKind::kInvoke;
     return *this;
   }
-  TypedExpectation& CallOriginal() {
-    this->SetCallOriginal();
-    return *this;
-  }
   // Writes `v` through out-parameter I (a pointer or non-const reference).
   template <std::size_t I, class V>
   TypedExpectation& SetArg(V v) {
@@ -108,23 +100,9 @@ class TypedExpectation
     AddOut<I>(std::move(v));
     return *this;
   }
-  // How many calls match (internal::Cardinality).
-  TypedExpectation& Times(unsigned n) {
-    this->times.Exactly(n);
-    return *this;
-  }
-  TypedExpectation& AtLeast(unsigned n) {
-    this->times.AtLeast(n);
-    return *this;
-  }
-  TypedExpectation& AtMost(unsigned n) {
-    this->times.AtMost(n);
-    return *this;
-  }
-  TypedExpectation& AnyNumber() {
-    this->times.AnyNumber();
-    return *this;
-  }
+  // Throw, CallOriginal, Times, AtLeast, AtMost, AnyNumber: internal/verbs.h,
+  // shared with the record handle.
+  ExpectationBase* VerbTarget() { return this; }
 
   // ----- ExpectationBase: actions -----
   void SetOutErased(std::size_t index, const std::any& value) override {

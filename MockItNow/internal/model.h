@@ -247,6 +247,12 @@ struct SignatureInfo {
   const BackendEnds* backend_ends; // see Registration
 };
 
+// The expectation that takes `reg`'s calls no other one takes (REGISTER's
+// DefaultReturn and friends): made by `make` the first time, for any number
+// of calls, at the registration's source line.
+ExpectationBase& DefaultBehaviour(Registration* reg,
+                                  std::unique_ptr<ExpectationBase> (*make)(Registration*));
+
 // Why the arguments of `reg` could not be read, for messages.
 std::string NoArgsReason(const Registration* reg);
 

@@ -311,6 +311,17 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
 // information (platform.h: FindInlinedCopies). A warning by default, since
 // the test may never exercise those callers; FailOnInlinedCopies(true)
 // makes it a usage failure at the REGISTER line.
+ExpectationBase& DefaultBehaviour(Registration* reg,
+                                  std::unique_ptr<ExpectationBase> (*make)(Registration*)) {
+  if (!reg->default_behaviour) {
+    std::unique_ptr<ExpectationBase> e = make(reg);
+    e->times.AnyNumber();
+    e->set_loc(reg->loc);
+    reg->default_behaviour = std::move(e);
+  }
+  return *reg->default_behaviour;
+}
+
 void Session::CheckInlinedCopies(Registration* reg) {
   InlinedCopies found;
   FindInlinedCopies(reg->entry, &found);
