@@ -122,7 +122,7 @@ class Mocker {
       return {};
     } else {
       using E = typename internal::FnTraits<F>::TrampolineT::Expectation;
-      internal::Registration* reg = Reuse(fn, name, file, line);
+      internal::Registration* reg = RegistrationFor(fn, name, file, line);
       auto e = std::make_unique<E>(reg);
       E* raw = e.get();
       raw->set_loc({file, line});
@@ -184,7 +184,7 @@ class Mocker {
                                line, error, reuse);
   }
   template <class F, internal::CallConv = internal::FnTraits<F>::kConv>
-  internal::Registration* Reuse(F fn, const char* name, const char* file, int line) {
+  internal::Registration* RegistrationFor(F fn, const char* name, const char* file, int line) {
     std::string error;
     const void* code = internal::CodeAddress(fn, nullptr, &error);
     return RegisterCode<F>(code, name, file, line, error, true);

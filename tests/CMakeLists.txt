@@ -13,7 +13,7 @@ function(mockitnow_test_instrument target)
   endif()
 endfunction()
 
-# Issue 16: REGISTER_SYMBOL, internal-linkage functions by name. On every
+# REGISTER_SYMBOL, internal-linkage functions by name. On every
 # leg, the instrument-functions ones too (hence before the return below).
 # The code under test: two files with a static parse_header, a C file, a
 # file built KEEP_INLINING at -O2 whose helper is inlined everywhere, and
@@ -158,7 +158,7 @@ set(MOCKITNOW_CUT_threads cut/threads.cpp cut/threads_callers.cpp)
 # One-file library, C++ and C: helpers and their callers in the same file,
 # under mockitnow_instrument()'s default inlining policy.
 set(MOCKITNOW_CUT_amalgam cut/amalgam.cpp cut/amalgam_c.c cut/minijson.cpp)
-# Issue 11: inlined copies of a registered function are reported. Built
+# Inlined copies of a registered function are reported. Built
 # KEEP_INLINING so an optimising compiler inlines the small helper into its
 # same-file caller: inlined.cpp at the build type's level, inlined_o2.cpp
 # always at -O2 (so the -O0 legs see an inlined copy too).
@@ -200,7 +200,7 @@ target_compile_options(test_direct_api PRIVATE -Werror)
 target_compile_definitions(test_inlined PRIVATE
   MOCKITNOW_TEST_HAS_LIBDW=$<BOOL:${MOCKITNOW_HAS_LIBDW}>)
 
-# Issue 13: threads under load (label `stress`): Mockers ending and
+# Threads under load (label `stress`): Mockers ending and
 # registering while other threads call, Mockers on several threads at once.
 add_library(mockitnow_cut_stress STATIC cut/stress.cpp)
 target_include_directories(mockitnow_cut_stress PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -247,7 +247,7 @@ foreach(t test_plugin test_plugin_hidden)
     MOCKITNOW_PLUGIN_PATH="$<TARGET_FILE:mockitnow_cut_plugin>")
 endforeach()
 
-# Issue 13: a libFuzzer target over matching, conversions and message
+# A libFuzzer target over matching, conversions and message
 # printing (tests/fuzz), run for a bounded 60 s on the ASan leg, where
 # MOCKITNOW_FUZZ is on. A compiler without libFuzzer fails the configure.
 if(MOCKITNOW_FUZZ)
@@ -297,13 +297,13 @@ add_test(NAME printers_plain.golden COMMAND printers_plain)
 set_tests_properties(printers_plain.golden PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "7 golden values printed as expected")
 
-# Issue 4: the hard cases (label `hardcases`), in their own directory.
+# The hard cases (label `hardcases`), in their own directory.
 add_subdirectory(hardcases)
 
-# Issue 16: the Catch2 and doctest reporters (label `reporters`).
+# The Catch2 and doctest reporters (label `reporters`).
 add_subdirectory(reporters)
 
-# Issue 17: the refusals are static_asserts in words, and the first error.
+# The refusals are static_asserts in words, and the first error.
 # They depend on the compiler only (not on the build type, the ABI or the
 # backend), so they run on the Debug legs of the normal backend, where each
 # compiler is covered, and not once per leg.

@@ -213,7 +213,7 @@ TEST(Messages, NamesAreDemangledAndPrettified) {
             "(int, std::string const&)");
 }
 
-// Issue 13: printed values are escaped and bounded, the same in every
+// Printed values are escaped and bounded, the same in every
 // reporter.
 TEST(Messages, NulAndControlCharactersAreEscaped) {
   CollectFailures c;

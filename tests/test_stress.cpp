@@ -1,4 +1,4 @@
-// Issue 13: threads under load (ctest label `stress`). Every test here failed
+// Threads under load (ctest label `stress`). Every test here failed
 // on the code before the fix (crash, hang or bypassed calls); they pin the
 // guarantees stated in README.md, "Threads".
 //
@@ -123,7 +123,7 @@ TEST(Stress, EightThreadsShareOneInterceptingMockerCountExactly) {
   EXPECT_EQ(Stress::Work(5), kReal5);
 }
 
-// Issue 13's repro: two threads, each creating and ending Mockers as fast as
+// The repro of a reported race: two threads, each creating and ending Mockers as fast as
 // it can, 200000 rounds each on x86-64: no call bypasses the mock of its own
 // thread. (The race it pins needs both threads running at once: before the
 // fix it failed in about 3 runs of 5 on a loaded 2-core machine; the 8-thread

@@ -121,7 +121,7 @@ TEST(Threads, EachThreadCanHaveItsOwnMocker) {
   EXPECT_EQ(Work::Run(10), 55);  // this thread never had a Mocker
 }
 
-// Issue 13. The end of an intercepting Mocker waits for the calls other
+// The end of an intercepting Mocker waits for the calls other
 // threads are making inside its mocks; they finish with the mock's answer.
 TEST(Threads, MockerEndWaitsForCallsInsideItsMocks) {
   std::atomic<bool> inside{false}, release{false};

@@ -247,7 +247,7 @@ class TypedExpectation
     UnguardScope unguard;
     RunningScope running(reg);
     // A hook inside the body (site == entry) would take this call again.
-    if (reg->site == reg->entry) TS().bypass = reg->entry;
+    if (reg->site == reg->entry) ThisThread().bypass = reg->entry;
     return std::apply([&](auto&... a) -> R { return body(static_cast<P&&>(a)...); },
                       args);
   }

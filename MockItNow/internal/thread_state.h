@@ -45,7 +45,7 @@ struct ThreadState {
 };
 // Inline so trampolines reach it without a call: constant-initialised and
 // trivially destructible, so no guard and no TLS wrapper function.
-inline ThreadState& TS() {
+inline ThreadState& ThisThread() {
   static thread_local ThreadState state;
   return state;
 }
@@ -94,7 +94,7 @@ class PinScope {
 // Marks `reg`'s real body as running on this thread (call-through).
 class RunningScope {
  public:
-  explicit RunningScope(const Registration* reg) : ts_(TS()), old_(ts_.running) {
+  explicit RunningScope(const Registration* reg) : ts_(ThisThread()), old_(ts_.running) {
     ts_.running = reg;
   }
   ~RunningScope() { ts_.running = old_; }
@@ -110,7 +110,7 @@ class RunningScope {
 // reaches) from being intercepted.
 class GuardScope {
  public:
-  GuardScope() : ts_(TS()), old_(ts_.guard) { ts_.guard = true; }
+  GuardScope() : ts_(ThisThread()), old_(ts_.guard) { ts_.guard = true; }
   ~GuardScope() { ts_.guard = old_; }
   GuardScope(const GuardScope&) = delete;
   GuardScope& operator=(const GuardScope&) = delete;
@@ -123,7 +123,7 @@ class GuardScope {
 // Lets intercepted calls happen again (call-through to the original body).
 class UnguardScope {
  public:
-  UnguardScope() : ts_(TS()), old_(ts_.guard) { ts_.guard = false; }
+  UnguardScope() : ts_(ThisThread()), old_(ts_.guard) { ts_.guard = false; }
   ~UnguardScope() { ts_.guard = old_; }
   UnguardScope(const UnguardScope&) = delete;
   UnguardScope& operator=(const UnguardScope&) = delete;

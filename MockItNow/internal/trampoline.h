@@ -25,7 +25,7 @@ template <CallConv C, bool IsMember, class R, class... P>
 struct Trampoline : ConvEntry<C, Trampoline<C, IsMember, R, P...>, R, P...> {
   using Expectation = TypedExpectation<C, IsMember, R, P...>;
 
-  static ThreadState::Handoff TakeCurrent() { return PopHandoff(TS()); }
+  static ThreadState::Handoff TakeCurrent() { return PopHandoff(ThisThread()); }
 
   static R Handle(ThreadState::Handoff h, std::remove_reference_t<P>&... p) {
     Registration* reg = h.reg;

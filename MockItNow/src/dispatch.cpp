@@ -120,7 +120,7 @@ void SetAllThreadsSession(Session* s, bool on) {
 extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site,
                                                                           void*) {
   using namespace MockItNow::internal;
-  ThreadState& ts = TS();
+  ThreadState& ts = ThisThread();
   if (ts.guard) return nullptr;
   if (Session* s = ts.session) {
     if (s->ended.load(std::memory_order_relaxed)) {
@@ -168,7 +168,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(u
                                                                                void* saved) {
   using namespace MockItNow::internal;
   FastSlot& slot = FastSlots()[k];
-  ThreadState& ts = TS();
+  ThreadState& ts = ThisThread();
   Session* s = ts.session;
   if (!ts.guard && s && slot.owner.load(std::memory_order_acquire) == s &&
       !s->ended.load(std::memory_order_relaxed)) {

@@ -34,7 +34,7 @@ void ExpectationBase::ReportUsage(const std::string& message) {
 void Session::AddRecorded(std::unique_ptr<ExpectationBase> e) {
   e->recorded = true;
   e->in_order = true;
-  RecordScopeState* st = TS().record_scope;
+  RecordScopeState* st = ThisThread().record_scope;
   if (st) {
     e->set_loc(st->loc);
     st->last = e.get();

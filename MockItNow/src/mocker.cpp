@@ -141,7 +141,7 @@ OutSlotBase* Session::AddOutSlot(std::unique_ptr<OutSlotBase> slot) {
 }
 
 Session& RequireSession(const char* what, const char* file, int line) {
-  Session* s = LiveSession(TS());
+  Session* s = LiveSession(ThisThread());
   if (!s) {
     throw UsageError(std::string("MockItNow: ") + what + " at " + file + ":" +
                      std::to_string(line) +
@@ -153,7 +153,7 @@ Session& RequireSession(const char* what, const char* file, int line) {
 
 Mocker& CurrentMocker(const char* what, const char* file, int line) {
   RequireSession(what, file, line);
-  return *static_cast<Mocker*>(TS().mocker);
+  return *static_cast<Mocker*>(ThisThread().mocker);
 }
 
 CallHandle LastCall(const char* file, int line) {
@@ -179,19 +179,19 @@ RecordScopeState* BeginRecordScope(const char* macro, const char* file, int line
   auto* st = new RecordScopeState;
   st->loc = {file, line};
   st->text = text;
-  st->previous = TS().record_scope;
-  TS().record_scope = st;
+  st->previous = ThisThread().record_scope;
+  ThisThread().record_scope = st;
   return st;
 }
 
 void EndRecordScope(RecordScopeState* st) {
-  TS().record_scope = st->previous;
+  ThisThread().record_scope = st->previous;
   delete st;
 }
 
 ExpectationBase* FinishRecordScope(RecordScopeState* st, const char* macro) {
   if (st->last) return st->last;
-  Session& s = *TS().session;
+  Session& s = *ThisThread().session;
   s.ReportUsage(std::string("MockItNow: ") + macro + "(" + st->text +
                     "): the call did not reach a registered function; REGISTER it, "
                     "build its translation unit with mockitnow_instrument(), and keep "
@@ -217,7 +217,7 @@ PhaseScope::~PhaseScope() {
 
 Mocker::Mocker(const char* file, int line) {
   internal::GuardScope guard;
-  internal::ThreadState& ts = internal::TS();
+  internal::ThreadState& ts = internal::ThisThread();
   if (internal::LiveSession(ts)) {
     throw UsageError(std::string("MockItNow: a Mocker is created at ") + file + ":" +
                      std::to_string(line) + " while the one created at " +
@@ -233,11 +233,11 @@ Mocker::Mocker(const char* file, int line) {
 
 Mocker::~Mocker() {
   internal::GuardScope guard;
-  internal::ThreadState& ts = internal::TS();
+  internal::ThreadState& ts = internal::ThisThread();
   internal::Session& s = *s_;
   const bool unwinding = std::uncaught_exceptions() > 0;
   // Destroyed on another thread than its own: that thread may still hold
-  // the session (TS().session) and must not find freed memory. It is marked
+  // the session (ThisThread().session) and must not find freed memory. It is marked
   // ended (that thread forgets it at its next use) and kept.
   const bool foreign = s.owner != &ts;
   if (foreign) {
@@ -290,8 +290,8 @@ void Mocker::InterceptAllThreads(bool all) {
 }
 
 Mocker* Mocker::Current() {
-  internal::LiveSession(internal::TS());
-  return static_cast<Mocker*>(internal::TS().mocker);
+  internal::LiveSession(internal::ThisThread());
+  return static_cast<Mocker*>(internal::ThisThread().mocker);
 }
 
 }  // namespace MockItNow

@@ -88,7 +88,7 @@ void SetFast(const Session* s, bool on) {
   if (on) v.push_back(s);
 }
 
-Session::Session(const char* file, int line) : owner(&TS()) {
+Session::Session(const char* file, int line) : owner(&ThisThread()) {
   std::call_once(g_platform_once, [] { PlatformInit(); });
   loc_ = {file ? file : "", line};
   tables_.push_back(std::make_unique<Table>(64));
@@ -161,7 +161,7 @@ void Session::CloneEntered(const void* site) {
     if (c.site != site || c.reported) continue;
     // F's body (called through) calling its `.part` clone is F running,
     // not a bypass.
-    if (TS().running == c.of) return;
+    if (ThisThread().running == c.of) return;
     GuardScope guard;
     c.reported = true;
     ReportUsage("MockItNow: " + c.symbol + " ran for real: gcc copied " + c.of->name +

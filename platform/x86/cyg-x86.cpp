@@ -142,7 +142,7 @@ struct WindowClosed {
 // own frame, not the call-through's entry, an inlined copy or a frame the
 // unwinder cannot leave. Otherwise the hook returns and the body runs.
 bool TakesThisCall(Registration* reg, void* ra, Walk* w) {
-  ThreadState& ts = TS();
+  ThreadState& ts = ThisThread();
   if (ts.bypass == reg->entry) {  // call-through: this entry runs the real body
     ts.bypass = nullptr;
     return false;
@@ -191,7 +191,7 @@ bool ReadArguments(Registration* reg, const Walk& w) {
 __attribute__((noinline)) void Enter(void* fn, void* ra) {
   void* target = mockitnow_dispatch(fn, nullptr);
   if (!target) return;
-  ThreadState& ts = TS();
+  ThreadState& ts = ThisThread();
   ts.guard = true;  // before the pop: a handler from here on runs the real function
   WindowClosed closed{ts};
   const ThreadState::Handoff handoff = PopHandoff(ts);

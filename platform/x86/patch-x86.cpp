@@ -165,7 +165,7 @@ void CompareExchange16(std::uint64_t* p, std::uint64_t lo, std::uint64_t hi) {
 // On failure `*why` says which step failed and `*err` is its errno: nothing
 // is allocated here, as other threads may be held (one may hold the
 // allocator's lock).
-bool Write5Now(const Byte* at, const Byte bytes[5], const char** why, int* err) {
+bool StorePadBytes(const Byte* at, const Byte bytes[5], const char** why, int* err) {
   const auto a = reinterpret_cast<std::uintptr_t>(at);
   const std::uintptr_t lo = a & ~std::uintptr_t{15}, hi = a + 5;
   const int rwx = PROT_READ | PROT_WRITE | PROT_EXEC;
@@ -228,7 +228,7 @@ bool OneInstruction(const Byte* p) {
 // written pad (the plain copy), every other thread is held meanwhile and one
 // stopped part-way through the NOPs resumes after them
 // (WhileOtherThreadsHeld); otherwise the one atomic store is enough.
-bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
+bool WritePad(const Byte* at, const Byte bytes[5], std::string* error) {
   const auto a = reinterpret_cast<std::uintptr_t>(at);
   const bool atomic = (a & 7) + 5 <= 8 || (k64 && (a & 15) + 5 <= 16);
   struct Args {
@@ -239,7 +239,7 @@ bool Write5(const Byte* at, const Byte bytes[5], std::string* error) {
   } args{at, bytes, nullptr, 0};
   auto write = [](void* p) {
     auto* w = static_cast<Args*>(p);
-    return Write5Now(w->at, w->bytes, &w->why, &w->err);
+    return StorePadBytes(w->at, w->bytes, &w->why, &w->err);
   };
   std::string hold_error;
   if (atomic && OneInstruction(at)) {
@@ -283,7 +283,7 @@ bool ArmPadFast(const EntryInfo& info, bool* fast, std::string* error) {
       const auto rel = static_cast<std::int32_t>(reinterpret_cast<std::intptr_t>(stub) -
                                                  reinterpret_cast<std::intptr_t>(site));
       std::memcpy(jmp + 1, &rel, 4);
-      if (!Write5(pad, jmp, error)) return false;
+      if (!WritePad(pad, jmp, error)) return false;
       p.refs = 1;
       p.fast_slot = k;
       patches.emplace(pad, p);
@@ -341,7 +341,7 @@ bool ArmPad(const EntryInfo& info, std::string* error) {
   const auto rel = static_cast<std::int32_t>(reinterpret_cast<std::intptr_t>(target) -
                                              reinterpret_cast<std::intptr_t>(site));
   std::memcpy(call + 1, &rel, 4);
-  if (!Write5(pad, call, error)) return false;
+  if (!WritePad(pad, call, error)) return false;
   p.refs = 1;
   patches.emplace(pad, p);
   return true;
@@ -353,7 +353,7 @@ void DisarmPad(const unsigned char* pad) {
   auto it = patches.find(pad);
   if (it == patches.end() || --it->second.refs > 0) return;
   std::string error;
-  Write5(pad, it->second.original, &error);  // failing here leaves a harmless call
+  WritePad(pad, it->second.original, &error);  // failing here leaves a harmless call
   patches.erase(it);
 }
 

@@ -1,4 +1,4 @@
-# Issue 4, the hard cases: bit-exact floating point, FP environment, an ABI
+# The hard cases: bit-exact floating point, FP environment, an ABI
 # corpus, optimiser hazards and exceptions. ctest label `hardcases`.
 #
 # Code under test lives in cut/ and is instrumented; each test file's driver

@@ -1,4 +1,4 @@
-// Issue 4.3: an ABI corpus from the SysV classification rules. Every
+// An ABI corpus from the SysV classification rules. Every
 // signature is a real, distinct function of the code under test
 // (cut/abi.cpp) and is recorded, replayed, called through and mocked
 // (abi_check.h). Variadic functions are refused at compile time; see

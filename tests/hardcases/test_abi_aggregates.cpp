@@ -1,4 +1,4 @@
-// Issue 4.3, the ABI corpus (continued from test_abi.cpp, split so the
+// The ABI corpus (continued from test_abi.cpp, split so the
 // corpus compiles in parallel): small aggregates passed in registers.
 // Every signature is recorded, replayed, called through and mocked
 // (abi_check.h).

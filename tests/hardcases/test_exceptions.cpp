@@ -1,4 +1,4 @@
-// Issue 4.5: exceptions from mocks through five instrumented -O2 frames,
+// Exceptions from mocks through five instrumented -O2 frames,
 // exception types with non-trivial copies, rethrow, and the refusal of a
 // throwing mock for a noexcept function.
 #include <exception>

@@ -1,4 +1,4 @@
-// Issue 4.1: floating point, bit-exact, through arguments and returns.
+// Floating point, bit-exact, through arguments and returns.
 // See fp_suite.h for what each pattern goes through.
 #include <cmath>
 #include <complex>

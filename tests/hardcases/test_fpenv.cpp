@@ -1,4 +1,4 @@
-// Issue 4.2: the FP environment survives a million hooked calls on every
+// The FP environment survives a million hooked calls on every
 // path: MXCSR (rounding, FTZ/DAZ), the x87 control word (rounding, precision)
 // and tag word (x87 stack balanced: 0xffff, every register empty), and the
 // fesetround() mode, which the bodies and mocks must also run under.

@@ -1,4 +1,4 @@
-// Issue 4.4: optimiser hazards at -O2 (the code under test is built at -O2
+// Optimiser hazards at -O2 (the code under test is built at -O2
 // on every leg, gcc and clang). For each hazard the plain variant's
 // behaviour is printed as observed (it is the compiler's choice), and the
 // documented rule is asserted: MOCKITNOW_MOCKABLE, a caller in another TU,

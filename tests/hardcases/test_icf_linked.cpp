@@ -1,4 +1,4 @@
-// Issue 4.4, identical code folding done by the linker (gold --icf=all; see
+// Identical code folding done by the linker (gold --icf=all; see
 // CMakeLists.txt): IcfLinkA and IcfLinkB are one address in this executable.
 // Registering both would let one mock answer for the other, so the second
 // REGISTER is refused with a message that names the cause and the rule.

@@ -1,4 +1,4 @@
-# Issue 16: MockItNow's Catch2 and doctest reporters (<MockItNow/catch2.h>,
+# MockItNow's Catch2 and doctest reporters (<MockItNow/catch2.h>,
 # <MockItNow/doctest.h>), ctest label `reporters`. Per framework: a suite
 # that passes (a mock answering, record/replay), and a suite that fails on
 # purpose whose whole output is compared with a golden file (the MockItNow

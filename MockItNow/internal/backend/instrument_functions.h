@@ -128,7 +128,7 @@ struct InstrumentFunctionsEnds {
     CygTS().no_args = {};
     // Taken: the guard the hook raised for the way here comes down. A signal
     // handler's mocked call could otherwise have overwritten no_args.
-    TS().guard = false;
+    ThisThread().guard = false;
     PinScope pin(call.pin);
     GuardScope guard;
     if (call.error) std::rethrow_exception(call.error);
@@ -159,7 +159,7 @@ struct InstrumentFunctionsEnds {
     }
     (void)ptr;  // unused for a function without parameters
     const ThreadState::Handoff handoff{reg, TakePin()};
-    TS().guard = false;  // taken (see Finish)
+    ThisThread().guard = false;  // taken (see Finish)
     return Tramp::Handle(handoff, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
   }
 
