@@ -158,7 +158,6 @@ Mocker& CurrentMocker(const char* what, const char* file, int line) {
 
 CallHandle LastCall(const char* file, int line) {
   Session& s = RequireSession("LAST_CALL()", file, line);
-  (void)s;
   ExpectationBase* last = s.LastRecorded();
   if (!last) {
     s.ReportUsage("MockItNow: LAST_CALL() but no call has been recorded yet", file, line);

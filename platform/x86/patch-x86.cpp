@@ -169,14 +169,11 @@ bool StorePadBytes(const Byte* at, const Byte bytes[5], const char** why, int* e
   const auto a = reinterpret_cast<std::uintptr_t>(at);
   const std::uintptr_t lo = a & ~std::uintptr_t{15}, hi = a + 5;
   const int rwx = PROT_READ | PROT_WRITE | PROT_EXEC;
-  bool strict = false;
-  if (!Protect(lo, hi, rwx)) {
-    if (!Protect(lo, hi, PROT_READ | PROT_WRITE)) {
-      *why = "mprotect of its code page failed: ";
-      *err = errno;
-      return false;
-    }
-    strict = true;
+  // Read+write without execute where the system refuses both at once (W^X).
+  if (!Protect(lo, hi, rwx) && !Protect(lo, hi, PROT_READ | PROT_WRITE)) {
+    *why = "mprotect of its code page failed: ";
+    *err = errno;
+    return false;
   }
   if ((a & 7) + 5 <= 8) {
 #if defined(__x86_64__)
@@ -206,7 +203,6 @@ bool StorePadBytes(const Byte* at, const Byte bytes[5], const char** why, int* e
   } else {
     std::memcpy(const_cast<Byte*>(at), bytes, 5);  // see the rule above
   }
-  (void)strict;
   if (!Protect(lo, hi, PROT_READ | PROT_EXEC)) {
     *why = "mprotect back to read+execute failed: ";
     *err = errno;
