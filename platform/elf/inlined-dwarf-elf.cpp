@@ -252,14 +252,18 @@ std::string SourceFile(Dwarf_Die* die) {
   return unit ? unit : "";
 }
 
+// The type DIE `owner` names (its DW_AT_type); false for none: void.
+bool TypeOf(Dwarf_Die* owner, Dwarf_Die* type) {
+  Dwarf_Attribute a;
+  return dwarf_attr_integrate(owner, DW_AT_type, &a) && dwarf_formref_die(&a, type);
+}
+
 // A type as the demangler would write it ("char const*"), and its kind and
 // size with typedefs and cv-qualifiers looked through.
 std::string TypeName(Dwarf_Die* type, int depth);
 std::string InnerName(Dwarf_Die* type, int depth) {
-  Dwarf_Attribute a;
   Dwarf_Die inner;
-  if (!dwarf_attr_integrate(type, DW_AT_type, &a) || !dwarf_formref_die(&a, &inner))
-    return "void";
+  if (!TypeOf(type, &inner)) return "void";
   return TypeName(&inner, depth + 1);
 }
 std::string TypeName(Dwarf_Die* type, int depth) {
@@ -278,61 +282,73 @@ std::string TypeName(Dwarf_Die* type, int depth) {
   }
 }
 
-DebugType DescribeType(Dwarf_Die* owner) {
-  DebugType t;
-  Dwarf_Attribute a;
-  Dwarf_Die type;
-  if (!dwarf_attr_integrate(owner, DW_AT_type, &a) || !dwarf_formref_die(&a, &type))
-    return t;  // no type: void
-  t.name = TypeName(&type, 0);
-  uint8_t address_size = sizeof(void*);
-  Dwarf_Die cu;
-  dwarf_diecu(&type, &cu, &address_size, nullptr);
+// Typedefs and qualifiers change neither how a value is passed nor its
+// size, so the kind is the type's under them. False where there is none:
+// `const void` (only ever behind a pointer), or a chain too long to be real.
+bool Unqualified(Dwarf_Die* type) {
   for (int hops = 0; hops < 16; ++hops) {
-    switch (dwarf_tag(&type)) {
+    switch (dwarf_tag(type)) {
       case DW_TAG_typedef:
       case DW_TAG_const_type:
       case DW_TAG_volatile_type:
       case DW_TAG_restrict_type:
       case DW_TAG_atomic_type: {
         Dwarf_Die inner;
-        if (!dwarf_attr_integrate(&type, DW_AT_type, &a) || !dwarf_formref_die(&a, &inner)) {
-          t.kind = DebugType::kVoid;  // `const void`, only behind a pointer
-          return t;
-        }
-        type = inner;
-        continue;
-      }
-      case DW_TAG_pointer_type:
-      case DW_TAG_ptr_to_member_type:
-        t.kind = DebugType::kPointer;
-        break;
-      case DW_TAG_reference_type:
-      case DW_TAG_rvalue_reference_type:
-        t.kind = DebugType::kReference;
-        t.size = address_size;
-        return t;
-      case DW_TAG_base_type: {
-        Dwarf_Word encoding = 0;
-        t.kind = dwarf_attr(&type, DW_AT_encoding, &a) && dwarf_formudata(&a, &encoding) == 0 &&
-                         (encoding == DW_ATE_float || encoding == DW_ATE_complex_float)
-                     ? DebugType::kFloat
-                     : DebugType::kInteger;
+        if (!TypeOf(type, &inner)) return false;
+        *type = inner;
         break;
       }
-      case DW_TAG_enumeration_type:
-        t.kind = DebugType::kInteger;
-        break;
-      case DW_TAG_structure_type:
-      case DW_TAG_class_type:
-      case DW_TAG_union_type:
-        t.kind = DebugType::kClass;
-        break;
       default:
-        t.kind = DebugType::kOther;
-        break;
+        return true;
     }
-    break;
+  }
+  return false;
+}
+
+bool IsFloating(Dwarf_Die* base_type) {
+  Dwarf_Attribute a;
+  Dwarf_Word encoding = 0;
+  return dwarf_attr(base_type, DW_AT_encoding, &a) && dwarf_formudata(&a, &encoding) == 0 &&
+         (encoding == DW_ATE_float || encoding == DW_ATE_complex_float);
+}
+
+// What the signature check compares: how a value of the type is passed.
+DebugType::Kind KindOf(Dwarf_Die* type) {
+  switch (dwarf_tag(type)) {
+    case DW_TAG_pointer_type:
+    case DW_TAG_ptr_to_member_type:
+      return DebugType::kPointer;
+    case DW_TAG_reference_type:
+    case DW_TAG_rvalue_reference_type:
+      return DebugType::kReference;
+    case DW_TAG_base_type:
+      return IsFloating(type) ? DebugType::kFloat : DebugType::kInteger;
+    case DW_TAG_enumeration_type:
+      return DebugType::kInteger;
+    case DW_TAG_structure_type:
+    case DW_TAG_class_type:
+    case DW_TAG_union_type:
+      return DebugType::kClass;
+    default:
+      return DebugType::kOther;
+  }
+}
+
+DebugType DescribeType(Dwarf_Die* owner) {
+  DebugType t;
+  Dwarf_Die type;
+  if (!TypeOf(owner, &type)) return t;  // no type: void
+  t.name = TypeName(&type, 0);
+  uint8_t address_size = sizeof(void*);
+  Dwarf_Die cu;
+  dwarf_diecu(&type, &cu, &address_size, nullptr);
+  if (!Unqualified(&type)) return t;  // void
+  t.kind = KindOf(&type);
+  // A reference is passed as an address whatever it refers to; a pointer
+  // type's DIE may leave its size out.
+  if (t.kind == DebugType::kReference) {
+    t.size = address_size;
+    return t;
   }
   const int size = dwarf_bytesize(&type);
   t.size = size > 0 ? static_cast<std::size_t>(size)
