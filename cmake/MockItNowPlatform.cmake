@@ -55,7 +55,10 @@ if(MOCKITNOW_LIBDW_INCLUDE AND MOCKITNOW_LIBDW)
   set(_mockitnow_libdw_ok ${MOCKITNOW_LIBDW_LINKS})
 endif()
 if(_mockitnow_libdw_ok)
-  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/inlined-dwarf-elf.cpp)
+  # The DWARF index, and its two readers: inlined copies, signatures.
+  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/dwarf-index-elf.cpp
+    ${_mockitnow_platform}/elf/inlined-dwarf-elf.cpp
+    ${_mockitnow_platform}/elf/signature-dwarf-elf.cpp)
   # Built against the found library, installed naming it (-ldw), so the
   # exported target works where libdw-dev lives elsewhere.
   set(MOCKITNOW_PLATFORM_LIBS
