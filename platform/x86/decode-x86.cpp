@@ -74,6 +74,54 @@ std::string FirstBytes(const Byte* p) {
   return s;
 }
 
+// Not a byte is read from what is not code (a data address, a bad cast):
+// the function's entry after PLT following, or null with `*error`.
+const Byte* CodeEntry(const void* fn, x86::SafeReader& mem, std::string* error) {
+  if (!fn) {
+    *error = "the function address is null";
+    return nullptr;
+  }
+  if (!IsExecutableCode(fn)) {
+    *error = NotCode(fn);
+    return nullptr;
+  }
+  const Byte* entry = x86::FollowPlt(static_cast<const Byte*>(fn), mem);
+  if (!IsExecutableCode(entry)) {
+    *error = NotCode(entry);
+    return nullptr;
+  }
+  return entry;
+}
+
+std::string NoHookCall(const Byte* entry) {
+  return "its entry at " + Hex(entry) + " has no hook call (first bytes: " +
+         FirstBytes(entry) +
+         "); compile the code under test with -pg -mfentry "
+         "or -fpatchable-function-entry=5 "
+         "(CMake: mockitnow_instrument(<target> [PATCHABLE])) and define the "
+         "function outside the test's translation unit";
+}
+
+// Why the entry's call does not reach MockItNow's hook (empty: it does). A
+// call that goes elsewhere would make every mock of the function a no-op.
+std::string NotOurHook(const Byte* target, x86::SafeReader& mem) {
+  const bool unbound = IsUnboundPlt(target);
+  target = x86::FollowPlt(target, mem);
+  const Byte* hook = x86::FollowPlt(reinterpret_cast<const Byte*>(&__fentry__), mem);
+  if (target == hook) return std::string();
+  if (unbound)
+    return "its hook call goes through a PLT entry that is not bound yet "
+           "(lazy binding), so where it leads is unknown: link the shared "
+           "library with -z now (mockitnow_instrument() does for SHARED and "
+           "MODULE targets)";
+  return "its entry calls " + Hex(target) +
+         ", not MockItNow's __fentry__ at " + Hex(hook) +
+         "; another __fentry__ (glibc's profiling hook?) won symbol "
+         "resolution: link MockItNow::MockItNow into the executable and "
+         "export its symbols (ENABLE_EXPORTS / -rdynamic) when the code "
+         "under test is a shared library";
+}
+
 }  // namespace
 
 // clang's -fsanitize=function prologue (see the top of the file).
@@ -84,66 +132,28 @@ const Byte* SkipUbsanSignature(const Byte* p) {
 
 EntryInfo DecodeEntry(const void* fn) {
   EntryInfo info;
-  if (!fn) {
-    info.error = "the function address is null";
-    return info;
-  }
-  // Not a byte is read from what is not code (a data address, a bad cast).
-  if (!IsExecutableCode(fn)) {
-    info.error = NotCode(fn);
-    return info;
-  }
   x86::SafeReader mem;
-  const Byte* entry = x86::FollowPlt(static_cast<const Byte*>(fn), mem);
-  if (!IsExecutableCode(entry)) {
-    info.error = NotCode(entry);
-    return info;
-  }
+  const Byte* entry = CodeEntry(fn, mem, &info.error);
+  if (!entry) return info;
+  info.entry = entry;
   const Byte* q = SkipEndbr(SkipUbsanSignature(SkipEndbr(entry)));
-  const Byte* target = nullptr;
-  const Byte* site = nullptr;
   if (x86::IsPad(q)) {
     // NOPs, or our own patch of them (a call to the hook, maybe through a
     // nearby trampoline, or the fast redirect's jmp): decided under the lock
     // every pad write takes, so another thread arming or disarming it at
     // this moment cannot make a pad look like an -mfentry call.
-    info.entry = entry;
     info.site = q + 5;
     info.pad = q;
     return info;
-  } else if (!x86::DecodeCall(q, q, mem, &site, &target)) {
-    info.entry = entry;
-    info.error = "its entry at " + Hex(entry) + " has no hook call (first bytes: " +
-                 FirstBytes(entry) +
-                 "); compile the code under test with -pg -mfentry "
-                 "or -fpatchable-function-entry=5 "
-                 "(CMake: mockitnow_instrument(<target> [PATCHABLE])) and define the "
-                 "function outside the test's translation unit";
+  }
+  const Byte* target = nullptr;
+  const Byte* site = nullptr;
+  if (!x86::DecodeCall(q, q, mem, &site, &target)) {
+    info.error = NoHookCall(entry);
     return info;
   }
-  const bool unbound = IsUnboundPlt(target);
-  target = x86::FollowPlt(target, mem);
-  const Byte* hook = x86::FollowPlt(reinterpret_cast<const Byte*>(&__fentry__), mem);
-  if (target != hook && unbound) {
-    info.entry = entry;
-    info.error = "its hook call goes through a PLT entry that is not bound yet "
-                 "(lazy binding), so where it leads is unknown: link the shared "
-                 "library with -z now (mockitnow_instrument() does for SHARED and "
-                 "MODULE targets)";
-    return info;
-  }
-  if (target != hook) {
-    info.entry = entry;
-    info.error = "its entry calls " + Hex(target) +
-                 ", not MockItNow's __fentry__ at " + Hex(hook) +
-                 "; another __fentry__ (glibc's profiling hook?) won symbol "
-                 "resolution: link MockItNow::MockItNow into the executable and "
-                 "export its symbols (ENABLE_EXPORTS / -rdynamic) when the code "
-                 "under test is a shared library";
-    return info;
-  }
-  info.entry = entry;
-  info.site = site;
+  info.error = NotOurHook(target, mem);
+  if (info.error.empty()) info.site = site;
   return info;
 }
 
