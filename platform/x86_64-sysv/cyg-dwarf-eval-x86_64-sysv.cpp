@@ -97,7 +97,7 @@ class Evaluator {
   }
 
   bool Eval(const Expr& e, Located* out, std::string* why) const {
-    std::vector<std::uint64_t> st;
+    Stack st;
     for (const Op& o : e) {
       bool done = false;
       if (!Step(o, st, out, &done, why)) return false;
@@ -109,7 +109,9 @@ class Evaluator {
   }
 
  private:
-  static bool Need(const std::vector<std::uint64_t>& st, std::size_t k, std::string* why) {
+  using Stack = std::vector<std::uint64_t>;
+
+  static bool Need(const Stack& st, std::size_t k, std::string* why) {
     if (st.size() >= k) return true;
     *why = "has a malformed DWARF location (stack underflow)";
     return false;
@@ -117,83 +119,115 @@ class Evaluator {
 
   // One operation of a location expression on the stack `st`; `*done` when
   // it names the location itself (a register, a value, an implicit block).
-  bool Step(const Op& o, std::vector<std::uint64_t>& st, Located* out, bool* done,
-            std::string* why) const {
+  // The operations come in families, one helper each; what no family takes
+  // is refused by name, so a parameter is never read from a wrong place.
+  bool Step(const Op& o, Stack& st, Located* out, bool* done, std::string* why) const {
     const std::uint8_t a = o.atom;
     if (a >= DW_OP_lit0 && a <= DW_OP_lit31) {
       st.push_back(a - DW_OP_lit0);
       return true;
     }
-    if ((a >= DW_OP_reg0 && a <= DW_OP_reg31) || a == DW_OP_regx) {
-      unsigned r = a == DW_OP_regx ? static_cast<unsigned>(o.n1) : a - DW_OP_reg0;
-      std::uint64_t v;
-      if (!Reg(r, &v, why)) return false;
-      *out = {Located::kRegister, v, nullptr};
-      *done = true;
-      return true;
-    }
-    if ((a >= DW_OP_breg0 && a <= DW_OP_breg31) || a == DW_OP_bregx) {
-      unsigned r = a == DW_OP_bregx ? static_cast<unsigned>(o.n1) : a - DW_OP_breg0;
-      std::uint64_t v;
-      if (!Reg(r, &v, why)) return false;
-      st.push_back(v + (a == DW_OP_bregx ? o.n2 : o.n1));
-      return true;
-    }
+    if ((a >= DW_OP_reg0 && a <= DW_OP_reg31) || a == DW_OP_regx)
+      return InRegister(o, out, done, why);
+    if ((a >= DW_OP_breg0 && a <= DW_OP_breg31) || a == DW_OP_bregx)
+      return PushRegisterPlus(o, st, why);
     switch (a) {
       case DW_OP_addr: case DW_OP_const1u: case DW_OP_const1s: case DW_OP_const2u:
       case DW_OP_const2s: case DW_OP_const4u: case DW_OP_const4s: case DW_OP_const8u:
       case DW_OP_const8s: case DW_OP_constu: case DW_OP_consts:
         st.push_back(o.n1);  // libdw sign-extends the signed forms
         return true;
-      case DW_OP_plus_uconst:
-        if (!Need(st, 1, why)) return false;
-        st.back() += o.n1;
-        return true;
-      case DW_OP_plus: case DW_OP_minus: {
-        if (!Need(st, 2, why)) return false;
-        std::uint64_t b = st.back();
-        st.pop_back();
-        st.back() = a == DW_OP_plus ? st.back() + b : st.back() - b;
-        return true;
-      }
-      case DW_OP_deref: case DW_OP_deref_size: {
-        if (!Need(st, 1, why)) return false;
-        std::size_t n = a == DW_OP_deref ? 8 : static_cast<std::size_t>(o.n1);
-        std::uint64_t v = 0;
-        if (n > 8 || !ReadMemory(st.back(), &v, n)) {
-          *why = "is behind an address that cannot be read";
-          return false;
-        }
-        st.back() = v;
-        return true;
-      }
-      case DW_OP_fbreg: {
-        Located base;
-        if (plan_.frame_base.empty()) {
-          *why = "is relative to a frame base the function does not have";
-          return false;
-        }
-        if (!Eval(plan_.frame_base, &base, why)) return false;
-        // A frame base named by a register (DW_OP_reg6) means its value.
-        st.push_back(base.value + o.n1);
-        return true;
-      }
+      case DW_OP_plus_uconst: case DW_OP_plus: case DW_OP_minus:
+        return Arithmetic(o, st, why);
+      case DW_OP_deref: case DW_OP_deref_size:
+        return Deref(o, st, why);
+      case DW_OP_fbreg:
+        return PushFrameBasePlus(o, st, why);
       case DW_OP_call_frame_cfa:
         st.push_back(f_.cfa);
         return true;
-      case DW_OP_stack_value:
-        if (!Need(st, 1, why)) return false;
-        *out = {Located::kValue, st.back(), nullptr};
-        *done = true;
-        return true;
-      case DW_OP_implicit_value:
-        *out = {Located::kBlock, 0, &o.block};
-        *done = true;
-        return true;
+      case DW_OP_stack_value: case DW_OP_implicit_value:
+        return IsValue(o, st, out, done, why);
       default:
         *why = "is described by " + OpName(a) + ", which MockItNow does not evaluate";
         return false;
     }
+  }
+
+  // DW_OP_reg*: the value is the register itself, not memory it points to.
+  bool InRegister(const Op& o, Located* out, bool* done, std::string* why) const {
+    const std::uint8_t a = o.atom;
+    unsigned r = a == DW_OP_regx ? static_cast<unsigned>(o.n1) : a - DW_OP_reg0;
+    std::uint64_t v;
+    if (!Reg(r, &v, why)) return false;
+    *out = {Located::kRegister, v, nullptr};
+    *done = true;
+    return true;
+  }
+
+  // DW_OP_breg*: an address relative to a register.
+  bool PushRegisterPlus(const Op& o, Stack& st, std::string* why) const {
+    const std::uint8_t a = o.atom;
+    unsigned r = a == DW_OP_bregx ? static_cast<unsigned>(o.n1) : a - DW_OP_breg0;
+    std::uint64_t v;
+    if (!Reg(r, &v, why)) return false;
+    st.push_back(v + (a == DW_OP_bregx ? o.n2 : o.n1));
+    return true;
+  }
+
+  // DW_OP_fbreg: an address relative to the function's frame base, itself a
+  // location expression.
+  bool PushFrameBasePlus(const Op& o, Stack& st, std::string* why) const {
+    Located base;
+    if (plan_.frame_base.empty()) {
+      *why = "is relative to a frame base the function does not have";
+      return false;
+    }
+    if (!Eval(plan_.frame_base, &base, why)) return false;
+    // A frame base named by a register (DW_OP_reg6) means its value.
+    st.push_back(base.value + o.n1);
+    return true;
+  }
+
+  static bool Arithmetic(const Op& o, Stack& st, std::string* why) {
+    if (o.atom == DW_OP_plus_uconst) {
+      if (!Need(st, 1, why)) return false;
+      st.back() += o.n1;
+      return true;
+    }
+    if (!Need(st, 2, why)) return false;
+    std::uint64_t b = st.back();
+    st.pop_back();
+    st.back() = o.atom == DW_OP_plus ? st.back() + b : st.back() - b;
+    return true;
+  }
+
+  // Reads through the address on top; an unmapped one is refused, not a crash
+  // in the hook.
+  static bool Deref(const Op& o, Stack& st, std::string* why) {
+    if (!Need(st, 1, why)) return false;
+    std::size_t n = o.atom == DW_OP_deref ? 8 : static_cast<std::size_t>(o.n1);
+    std::uint64_t v = 0;
+    if (n > 8 || !ReadMemory(st.back(), &v, n)) {
+      *why = "is behind an address that cannot be read";
+      return false;
+    }
+    st.back() = v;
+    return true;
+  }
+
+  // DW_OP_stack_value, DW_OP_implicit_value: the parameter has no storage
+  // at all, only the value the expression computed or the block it holds.
+  static bool IsValue(const Op& o, const Stack& st, Located* out, bool* done,
+                      std::string* why) {
+    if (o.atom == DW_OP_stack_value) {
+      if (!Need(st, 1, why)) return false;
+      *out = {Located::kValue, st.back(), nullptr};
+    } else {
+      *out = {Located::kBlock, 0, &o.block};
+    }
+    *done = true;
+    return true;
   }
 
   const Plan& plan_;
