@@ -9,6 +9,19 @@
 # Examples are documentation: they must build without warnings.
 add_compile_options(-Wall -Wextra)
 
+# mockitnow_add_example(<library> SOURCES ... TESTS ...)
+# That pattern for an example whose code under test is one library with its
+# headers in the example's folder, tested by <library>_test. Defined here and
+# not in cmake/: the examples are this repository's own, and a user's project
+# has its own layout (examples/consumer shows the calls to write).
+function(mockitnow_add_example library)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;TESTS")
+  add_library(${library} STATIC ${ARG_SOURCES})
+  target_include_directories(${library} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  mockitnow_instrument(${library})
+  mockitnow_add_gtest(${library}_test SOURCES ${ARG_TESTS} LIBS ${library} LABELS examples)
+endfunction()
+
 set(MOCKITNOW_EXAMPLES
   config_file       # (a) free function in another TU that reads a file
   legacy_database   # (b) non-virtual member of a legacy class
