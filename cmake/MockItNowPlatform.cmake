@@ -1,9 +1,20 @@
-# Picks the platform/<cpu>-<abi> port for the target being built.
-# Adding an ABI = one folder under platform/ and one branch here.
+# Picks MockItNow's platform sources: one folder per axis, chosen from
+# variables, as funchook and frida-gum do.
+#   platform/isa/<isa>/                  instruction helpers (reading code,
+#                                        following PLT stubs, decoding calls)
+#   platform/abi/<abi>/<hook>-*.{S,cpp}  per backend: the thunk or resume
+#                                        routine and the ABI's facts (fentry-*,
+#                                        cyg-* for instrument-functions)
+#   platform/backend/<backend>/*-<isa>.cpp  the hook's C++ side: finding the
+#                                        hook call at an entry, arming it
+#   platform/objfmt/<objfmt>/            symbols and debug information
+#   platform/os/<os>/                    holding threads while code is patched
+# Adding an ABI (Windows is next) is one folder under platform/abi and one
+# line below; what each must implement is in MockItNow/internal/platform.h.
 include_guard(GLOBAL)
 
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86|x86)$")
-  set(MOCKITNOW_CPU_FAMILY x86)
+  set(MOCKITNOW_ISA x86)
   if(CMAKE_SIZEOF_VOID_P EQUAL 8)
     set(MOCKITNOW_ABI x86_64-sysv)
   else()
@@ -15,26 +26,35 @@ endif()
 if(WIN32)
   message(FATAL_ERROR "MockItNow: the Windows _penter ports are not built yet")
 endif()
+set(MOCKITNOW_OBJFMT elf)
+set(MOCKITNOW_OS linux)
 
 # The hook: `fentry` (-pg -mfentry, before the prologue) or
 # `instrument-functions` (-finstrument-functions, after it; see docs/backends.md).
 set(MOCKITNOW_BACKEND "fentry" CACHE STRING
     "How code under test calls MockItNow: fentry or instrument-functions")
 set_property(CACHE MOCKITNOW_BACKEND PROPERTY STRINGS fentry instrument-functions)
-if(NOT MOCKITNOW_BACKEND MATCHES "^(fentry|instrument-functions)$")
+if(MOCKITNOW_BACKEND STREQUAL "fentry")
+  set(_mockitnow_hook fentry)
+elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
+  set(_mockitnow_hook cyg)  # the hook's name: __cyg_profile_func_enter
+else()
   message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND must be fentry or "
                       "instrument-functions, not '${MOCKITNOW_BACKEND}'")
 endif()
 set(_mockitnow_platform ${CMAKE_CURRENT_LIST_DIR}/../platform)
-# The CPU family's own list: which of its files, per backend and ABI.
-include(${_mockitnow_platform}/${MOCKITNOW_CPU_FAMILY}/sources.cmake)
-# Symbols and compiler clones, per object format (ELF on every port so far).
-list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/symbols-elf.cpp)
-# Per operating system (Linux on every port so far): holding the other
-# threads while a patchable pad of several NOPs is rewritten (fentry only:
-# the instrument-functions backend patches nothing).
+file(GLOB MOCKITNOW_PLATFORM_SOURCES CONFIGURE_DEPENDS
+  ${_mockitnow_platform}/isa/${MOCKITNOW_ISA}/*.cpp
+  ${_mockitnow_platform}/abi/${MOCKITNOW_ABI}/${_mockitnow_hook}-*.S
+  ${_mockitnow_platform}/abi/${MOCKITNOW_ABI}/${_mockitnow_hook}-*.cpp
+  ${_mockitnow_platform}/backend/${MOCKITNOW_BACKEND}/*-${MOCKITNOW_ISA}.cpp)
+list(APPEND MOCKITNOW_PLATFORM_SOURCES
+  ${_mockitnow_platform}/objfmt/${MOCKITNOW_OBJFMT}/symbols-${MOCKITNOW_OBJFMT}.cpp)
+# Holding the other threads while a patchable pad of several NOPs is
+# rewritten: fentry only (the instrument-functions backend patches nothing).
 if(MOCKITNOW_BACKEND STREQUAL "fentry")
-  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/linux/hold-threads-linux.cpp)
+  list(APPEND MOCKITNOW_PLATFORM_SOURCES
+    ${_mockitnow_platform}/os/${MOCKITNOW_OS}/hold-threads-${MOCKITNOW_OS}.cpp)
 endif()
 
 # libdw (elfutils) reads the debug information: where registered functions
@@ -56,9 +76,10 @@ if(MOCKITNOW_LIBDW_INCLUDE AND MOCKITNOW_LIBDW)
 endif()
 if(_mockitnow_libdw_ok)
   # The DWARF index, and its two readers: inlined copies, signatures.
-  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/dwarf-index-elf.cpp
-    ${_mockitnow_platform}/elf/inlined-dwarf-elf.cpp
-    ${_mockitnow_platform}/elf/signature-dwarf-elf.cpp)
+  # The DWARF index, the inlined copies found in it, the signatures read from it.
+  set(_elf ${_mockitnow_platform}/objfmt/elf)
+  list(APPEND MOCKITNOW_PLATFORM_SOURCES
+    ${_elf}/dwarf-index-elf.cpp ${_elf}/inlined-dwarf-elf.cpp ${_elf}/signature-dwarf-elf.cpp)
   # Built against the found library, installed naming it (-ldw), so the
   # exported target works where libdw-dev lives elsewhere.
   set(MOCKITNOW_PLATFORM_LIBS
@@ -74,7 +95,7 @@ elseif(CMAKE_SIZEOF_VOID_P EQUAL 8 OR MOCKITNOW_REQUIRE_LIBDW)
                       "libdw-dev, for -m32 libdw-dev:i386 after dpkg --add-architecture "
                       "i386; tools/install-deps does both)")
 else()
-  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/elf/inlined-none-elf.cpp)
+  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/objfmt/elf/inlined-none-elf.cpp)
   set(MOCKITNOW_HAS_LIBDW OFF)
   message(STATUS "MockItNow: no libdw for this ${CMAKE_SIZEOF_VOID_P}-byte target "
                  "(libdw-dev for it): inlined copies of registered functions are not "

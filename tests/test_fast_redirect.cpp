@@ -196,7 +196,7 @@ TEST(FastRedirect, APadArmedOrdinarilyStaysACall) {
 // default rule (only the Mocker's thread is intercepted): every call of the
 // Mocker's thread is mocked and counted, every call of the others runs the
 // real body. A pad of several NOPs (gcc, or clang on i386) is patched with
-// the other threads held (platform/linux/hold-threads-linux.cpp).
+// the other threads held (platform/os/linux/hold-threads-linux.cpp).
 TEST(FastRedirect, RegisterAndEndWhileFourThreadsCall) {
   const unsigned char* pad = PadOf(&Fast::Triple);
   std::atomic<bool> stop{false};

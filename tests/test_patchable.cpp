@@ -80,7 +80,7 @@ TEST(Patchable, CallThroughRunsTheBodyPastThePad) {
 // rounds. clang's x86-64 pad is one instruction, patched with one atomic
 // store. The other pads are several NOPs: while one is patched, every other
 // thread is held, and one stopped part-way through the NOPs resumes after
-// them (platform/linux/hold-threads-linux.cpp); before that, a thread resumed
+// them (platform/os/linux/hold-threads-linux.cpp); before that, a thread resumed
 // inside the new call and crashed (SIGSEGV at Add+3).
 void PatchWhileThreadsRun(int threads) {
   const unsigned char* pad = Pad(reinterpret_cast<const void*>(&Basics::Add));

@@ -1,7 +1,8 @@
 // The contract every architecture port implements.
 //
-// A port lives in platform/<cpu>-<abi>/ and is picked by CMake, never by
-// #ifdef in shared code. It provides:
+// A port is one folder per axis under platform/ (isa/<isa>, abi/<abi>,
+// backend/<backend>, objfmt/<format>, os/<os>), picked by CMake
+// (cmake/MockItNowPlatform.cmake), never by #ifdef in shared code. It provides:
 //   1. the hook thunk (assembly): `__fentry__`, reached by `call` as the very
 //      first instruction of every instrumented function. Fast path: test the
 //      byte `mockitnow_active`, return. Slow path: save every argument
@@ -19,12 +20,12 @@
 //   4. `ArmPad()` / `DisarmPad()`: patch a pad into the hook call and back
 //      (reference-counted; the NOPs return when the last user disarms).
 //   5. `RefuseSignature()`: why the backend cannot mock a signature, or "".
-// Per object-file format (platform/elf/): `LookupCodeSymbol()`, the symbol
+// Per object-file format (platform/objfmt/elf/): `LookupCodeSymbol()`, the symbol
 // at a function's entry and the compiler's clones of it; and
 // `FindInlinedCopies()`, the callers it was inlined into, from the debug
-// information (platform/elf/inlined-dwarf-elf.cpp with libdw, or
+// information (platform/objfmt/elf/inlined-dwarf-elf.cpp with libdw, or
 // inlined-none-elf.cpp where the build has no libdw for the target).
-// The instrument-functions backend (platform/x86/cyg-x86.cpp) replaces 1, 3
+// The instrument-functions backend (platform/backend/instrument-functions/cyg-x86.cpp) replaces 1, 3
 // and 5: its hook runs after the prologue, keys registrations by the
 // function's entry (site == entry) and call-through sets a one-shot bypass.
 // Everything else (matching, actions, reporting) is shared C++.
@@ -73,10 +74,10 @@ struct EntryInfo {
   std::string error;                     // non-empty: cannot be mocked, and why
 };
 
-// Implemented by platform/<cpu>: decode the prologue at `fn`.
+// Implemented by platform/backend/<backend> (its *-<isa>.cpp): decode the prologue at `fn`.
 EntryInfo DecodeEntry(const void* fn);
 
-// Implemented by platform/<cpu>: patch `info.pad` into a call to the hook
+// Implemented by platform/backend/<backend> (its *-<isa>.cpp): patch `info.pad` into a call to the hook
 // (nothing to do if another registration already did). False: `error` says why.
 bool ArmPad(const EntryInfo& info, std::string* error);
 // Undo one ArmPad(); the last one writes the original NOPs back.
@@ -129,7 +130,7 @@ struct CodeSymbol {
   // functions merged by identical code folding.
   std::vector<std::string> aliases;
 };
-// Implemented by platform/<object format>: false if no symbol starts at
+// Implemented by platform/objfmt/<format>: false if no symbol starts at
 // `fn` (stripped binary, or not a function entry).
 bool LookupCodeSymbol(const void* fn, CodeSymbol* out);
 
@@ -148,13 +149,13 @@ struct InlinedCopies {
   std::string why;
   std::vector<InlinedCopy> copies;
 };
-// Implemented by platform/<object format>: the inlined copies of the
+// Implemented by platform/objfmt/<format>: the inlined copies of the
 // function starting at `entry`, in every loaded module with debug
 // information (each module is read once per process).
 void FindInlinedCopies(const void* entry, InlinedCopies* out);
 
 // REGISTER_SYMBOL (MockItNow/src/symbol.cpp) looks a function up by name.
-// Implemented by platform/<object format>: every defined function symbol of
+// Implemented by platform/objfmt/<format>: every defined function symbol of
 // the symbol tables (ELF .symtab, which also has the local symbols) of every
 // loaded module, without gcc's clones and local aliases (`F.part.0`,
 // `F.localalias`).
@@ -192,24 +193,24 @@ struct DebugFunction {
   // regparm(3), clang: fastcc) at -O1 and above.
   int first_register_param = -1;
 };
-// Implemented by platform/<object format>: the function whose out-of-line
+// Implemented by platform/objfmt/<format>: the function whose out-of-line
 // code starts at `entry`, from the debug information of its module.
 void DescribeFunction(const void* entry, DebugFunction* out);
-// Implemented by platform/<object format>: functions named `name` (the
+// Implemented by platform/objfmt/<format>: functions named `name` (the
 // unqualified DW_AT_name) that the compiler inlined into callers and kept no
 // out-of-line copy of, in any loaded module: "name (file), inlined into
 // Caller(int)", one entry per function.
 std::vector<std::string> FindInlinedOnly(const std::string& name);
 
-// Implemented by platform/<object format>: true if `p` lies in an
+// Implemented by platform/objfmt/<format>: true if `p` lies in an
 // executable segment of a loaded module. Registration checks it before it
 // reads a byte there: a data address or a bad cast is refused, not decoded.
 bool IsExecutableCode(const void* p);
 
-// Implemented by platform/<cpu>-<abi>: one-time CPU feature selection.
+// Implemented by platform/abi/<abi>: one-time CPU feature selection.
 void PlatformInit();
 
-// Implemented by platform/<os> (Linux: platform/linux/hold-threads-linux.cpp):
+// Implemented by platform/os/<os> (Linux: platform/os/linux/hold-threads-linux.cpp):
 // runs write(arg) while every other thread of the process is held in a
 // signal handler, so that a pad of several instructions can be rewritten
 // with no thread stopped half-way through it. A thread interrupted at an
@@ -220,10 +221,10 @@ void PlatformInit();
 // in time); `*error` says which and why.
 bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* skip_to,
                            bool (*write)(void* arg), void* arg, std::string* error);
-// Implemented by platform/<cpu>-<abi>, for the handler above: where the
+// Implemented by platform/abi/<abi>, for the handler above: where the
 // interrupted program counter is in the handler's ucontext_t.
 std::uintptr_t* InterruptedPc(void* ucontext);
-// Implemented by platform/<cpu>-<abi>: what a held thread does last, before
+// Implemented by platform/abi/<abi>: what a held thread does last, before
 // its handler returns (i386: rewrites its own TLS descriptor, see there).
 void BeforeHeldThreadResumes();
 

@@ -348,7 +348,7 @@ void CallMockedInHandler(int) {
 // its state to the resumed function in one slot per thread: a handler that
 // landed between the two overwrote it, and the interrupted call got the
 // handler's answer, nothing, or crashed (Handle with no registration). The
-// guard now covers that window (platform/x86/cyg-x86.cpp, Enter).
+// guard now covers that window (platform/backend/instrument-functions/cyg-x86.cpp, Enter).
 TEST(CygSignals, HandlersCallingMockedFunctionsFindTheirOwnCall) {
   ASSERT_TRUE(mockitnow_test::KeepOwnTlsDescriptor());  // qemu-i386 (qemu_tls.h)
   struct sigaction sa = {}, old = {};

@@ -1,5 +1,5 @@
 // The -finstrument-functions backend (MOCKITNOW_BACKEND=instrument-functions),
-// shared by the x86 ABIs; the per-ABI part is platform/<abi>/cyg-<abi>.S.
+// shared by the x86 ABIs; the per-ABI part is platform/abi/<abi>/cyg-<abi>.S.
 //
 // gcc and clang call `__cyg_profile_func_enter(this_fn, call_site)` after the
 // prologue of every instrumented function (and of every inlined copy of one).
@@ -16,7 +16,7 @@
 //      struct returns (the hidden pointer is an argument on the stack).
 //   3. x86-64: the argument registers are already reused by the prologue.
 //      Where the debug information says where the parameters are at the
-//      hook (platform/x86/cyg-dwarf.h, planned at registration), the hook
+//      hook (platform/backend/instrument-functions/cyg-dwarf.h, planned at registration), the hook
 //      copies them and the caller resumes in FinishWithArgs(), which hands
 //      them to the typed handler exactly as the trampoline would (call-
 //      through calls the body again, with a bypass). Otherwise the typed
@@ -45,11 +45,11 @@
 #include "MockItNow/MockItNow.h"
 #include "MockItNow/internal/backend/instrument_functions.h"
 #include "MockItNow/internal/platform.h"
-#include "platform/x86/code-x86.h"
-#include "platform/x86/cyg-dwarf.h"
+#include "platform/isa/x86/code-x86.h"
+#include "platform/backend/instrument-functions/cyg-dwarf.h"
 
 extern "C" {
-// From platform/<abi>/cyg-<abi>.S: the ABI's facts and the resume routine.
+// From platform/abi/<abi>/cyg-<abi>.S: the ABI's facts and the resume routine.
 // regs = the callee-saved registers in mockitnow_cyg_dwarf_regs order, then
 // the CFA. Loads them, sets the stack pointer to CFA - one word (the return
 // address into the caller) and jumps to `target`.

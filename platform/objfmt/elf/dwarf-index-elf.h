@@ -3,8 +3,8 @@
 // inlined copies of a registered function (inlined-dwarf-elf.cpp) and
 // describing its signature (signature-dwarf-elf.cpp). Internal to
 // platform/elf.
-#ifndef MOCKITNOW_PLATFORM_ELF_DWARF_INDEX_ELF_H_
-#define MOCKITNOW_PLATFORM_ELF_DWARF_INDEX_ELF_H_
+#ifndef MOCKITNOW_PLATFORM_OBJFMT_ELF_DWARF_INDEX_ELF_H_
+#define MOCKITNOW_PLATFORM_OBJFMT_ELF_DWARF_INDEX_ELF_H_
 
 #include <dwarf.h>
 #include <elfutils/libdw.h>
@@ -69,4 +69,4 @@ ModuleIndex* ModuleOf(const void* entry, std::string* module, std::string* why);
 }  // namespace internal
 }  // namespace MockItNow
 
-#endif  // MOCKITNOW_PLATFORM_ELF_DWARF_INDEX_ELF_H_
+#endif  // MOCKITNOW_PLATFORM_OBJFMT_ELF_DWARF_INDEX_ELF_H_

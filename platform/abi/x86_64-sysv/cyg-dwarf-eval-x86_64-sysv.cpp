@@ -11,7 +11,7 @@
 #include <cstring>
 #include <vector>
 
-#include "platform/x86_64-sysv/cyg-dwarf-plan-x86_64-sysv.h"
+#include "platform/abi/x86_64-sysv/cyg-dwarf-plan-x86_64-sysv.h"
 
 namespace MockItNow {
 namespace internal {

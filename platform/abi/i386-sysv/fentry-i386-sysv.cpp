@@ -16,7 +16,7 @@
 
 #include "MockItNow/internal/core.h"
 #include "MockItNow/internal/platform.h"
-#include "platform/x86/cpu-x86.h"
+#include "platform/isa/x86/cpu-x86.h"
 
 extern "C" {
 __attribute__((visibility("hidden"))) unsigned char mockitnow_vector_mode = 0;

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "MockItNow/internal/platform.h"
-#include "platform/elf/dwarf-index-elf.h"
+#include "platform/objfmt/elf/dwarf-index-elf.h"
 
 namespace MockItNow {
 namespace internal {

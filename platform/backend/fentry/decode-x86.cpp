@@ -25,7 +25,7 @@
 #include <string>
 
 #include "MockItNow/internal/platform.h"
-#include "platform/x86/code-x86.h"
+#include "platform/isa/x86/code-x86.h"
 
 namespace MockItNow {
 namespace internal {
@@ -158,7 +158,7 @@ EntryInfo DecodeEntry(const void* fn) {
 }
 
 // The thunk hands the arguments over as they are: nothing to prepare.
-// (RefuseSignature is per ABI: platform-<abi>.cpp.)
+// (RefuseSignature is per ABI: platform/abi/<abi>/fentry-<abi>.cpp.)
 void PrepareRegistration(Registration*, const SignatureInfo&) {}
 
 }  // namespace internal

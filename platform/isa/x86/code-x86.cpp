@@ -1,5 +1,5 @@
 // Reading x86 machine code for both backends' entry decoders (code-x86.h).
-#include "platform/x86/code-x86.h"
+#include "platform/isa/x86/code-x86.h"
 
 #include <sys/types.h>
 #include <unistd.h>

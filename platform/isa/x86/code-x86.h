@@ -3,8 +3,8 @@
 // -finstrument-functions): PLT stubs followed to their destination, the
 // three call encodings compilers and linkers emit for a hook, and reads that
 // do not fault on unmapped memory.
-#ifndef MOCKITNOW_PLATFORM_X86_CODE_X86_H_
-#define MOCKITNOW_PLATFORM_X86_CODE_X86_H_
+#ifndef MOCKITNOW_PLATFORM_ISA_X86_CODE_X86_H_
+#define MOCKITNOW_PLATFORM_ISA_X86_CODE_X86_H_
 
 #include <cstddef>
 #include <cstdint>
@@ -60,4 +60,4 @@ bool DecodeCall(const Byte* code, const Byte* at, SafeReader& mem, const Byte** 
 }  // namespace internal
 }  // namespace MockItNow
 
-#endif  // MOCKITNOW_PLATFORM_X86_CODE_X86_H_
+#endif  // MOCKITNOW_PLATFORM_ISA_X86_CODE_X86_H_

@@ -1,5 +1,5 @@
 /* i386 System V half of the -finstrument-functions backend
- * (platform/x86/cyg-x86.cpp has the shared logic).
+ * (platform/backend/instrument-functions/cyg-x86.cpp has the shared logic).
  *
  * mockitnow_cyg_resume(regs, target): enter `target` as if the caller of the
  * intercepted function had called it instead. regs = ebx esi edi ebp (the

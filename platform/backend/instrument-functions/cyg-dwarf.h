@@ -1,10 +1,10 @@
 // Where the instrument-functions backend finds a function's arguments when
 // its hook runs after the prologue: the DWARF location descriptions of the
 // function's parameters, evaluated at the hook's return address. Implemented
-// per ABI (platform/x86_64-sysv/cyg-dwarf-x86_64-sysv.cpp; i386 needs none:
+// per ABI (platform/abi/x86_64-sysv/cyg-dwarf-x86_64-sysv.cpp; i386 needs none:
 // its arguments are still on the stack).
-#ifndef MOCKITNOW_PLATFORM_X86_CYG_DWARF_H_
-#define MOCKITNOW_PLATFORM_X86_CYG_DWARF_H_
+#ifndef MOCKITNOW_PLATFORM_BACKEND_INSTRUMENT_FUNCTIONS_CYG_DWARF_H_
+#define MOCKITNOW_PLATFORM_BACKEND_INSTRUMENT_FUNCTIONS_CYG_DWARF_H_
 
 #include <cstddef>
 #include <cstdint>
@@ -42,4 +42,4 @@ bool CygArgsRead(const void* plan, const CygFrame& frame, ArgsCall* out,
 }  // namespace internal
 }  // namespace MockItNow
 
-#endif  // MOCKITNOW_PLATFORM_X86_CYG_DWARF_H_
+#endif  // MOCKITNOW_PLATFORM_BACKEND_INSTRUMENT_FUNCTIONS_CYG_DWARF_H_

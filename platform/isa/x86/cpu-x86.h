@@ -1,7 +1,7 @@
 // What the x86 CPU and the OS together let a thunk save: one probe shared
 // by the x86-64 and i386 ports, each mapping it to its own vector modes.
-#ifndef MOCKITNOW_PLATFORM_X86_CPU_X86_H_
-#define MOCKITNOW_PLATFORM_X86_CPU_X86_H_
+#ifndef MOCKITNOW_PLATFORM_ISA_X86_CPU_X86_H_
+#define MOCKITNOW_PLATFORM_ISA_X86_CPU_X86_H_
 
 #include <cpuid.h>
 
@@ -36,4 +36,4 @@ inline X86VectorState ProbeX86VectorState() {
 }  // namespace internal
 }  // namespace MockItNow
 
-#endif  // MOCKITNOW_PLATFORM_X86_CPU_X86_H_
+#endif  // MOCKITNOW_PLATFORM_ISA_X86_CPU_X86_H_

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "MockItNow/internal/platform.h"
-#include "platform/elf/dwarf-index-elf.h"
+#include "platform/objfmt/elf/dwarf-index-elf.h"
 
 namespace MockItNow {
 namespace internal {

@@ -46,7 +46,7 @@
 #include <vector>
 
 #include "MockItNow/internal/platform.h"
-#include "platform/x86/code-x86.h"
+#include "platform/isa/x86/code-x86.h"
 
 namespace MockItNow {
 namespace internal {

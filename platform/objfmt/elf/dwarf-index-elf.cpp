@@ -7,7 +7,7 @@
 // when nothing in its unit inlined it). Copies in other units (an `inline`
 // function of a header) have their own abstract DIE, so an external
 // function's copies are also indexed by linkage name.
-#include "platform/elf/dwarf-index-elf.h"
+#include "platform/objfmt/elf/dwarf-index-elf.h"
 
 #include <dlfcn.h>
 

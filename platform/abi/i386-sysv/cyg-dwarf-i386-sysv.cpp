@@ -1,8 +1,8 @@
-// i386 half of platform/x86/cyg-dwarf.h: nothing to find. The arguments are
+// i386 half of platform/backend/instrument-functions/cyg-dwarf.h: nothing to find. The arguments are
 // still on the stack when the instrument-functions hook runs, so the typed
 // trampoline reads them (mockitnow_cyg_stack_args = 1) and these are never
 // called.
-#include "platform/x86/cyg-dwarf.h"
+#include "platform/backend/instrument-functions/cyg-dwarf.h"
 
 namespace MockItNow {
 namespace internal {

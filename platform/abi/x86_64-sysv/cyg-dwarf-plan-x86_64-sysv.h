@@ -2,15 +2,15 @@
 // share: the plan made at registration from the DWARF
 // (cyg-dwarf-x86_64-sysv.cpp) and read in each hook call
 // (cyg-dwarf-eval-x86_64-sysv.cpp). Not installed.
-#ifndef MOCKITNOW_PLATFORM_X86_64_SYSV_CYG_DWARF_PLAN_H_
-#define MOCKITNOW_PLATFORM_X86_64_SYSV_CYG_DWARF_PLAN_H_
+#ifndef MOCKITNOW_PLATFORM_ABI_X86_64_SYSV_CYG_DWARF_PLAN_X86_64_SYSV_H_
+#define MOCKITNOW_PLATFORM_ABI_X86_64_SYSV_CYG_DWARF_PLAN_X86_64_SYSV_H_
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "platform/x86/cyg-dwarf.h"
+#include "platform/backend/instrument-functions/cyg-dwarf.h"
 
 namespace MockItNow {
 namespace internal {
@@ -50,4 +50,4 @@ std::string OpName(std::uint8_t op);
 }  // namespace internal
 }  // namespace MockItNow
 
-#endif  // MOCKITNOW_PLATFORM_X86_64_SYSV_CYG_DWARF_PLAN_H_
+#endif  // MOCKITNOW_PLATFORM_ABI_X86_64_SYSV_CYG_DWARF_PLAN_X86_64_SYSV_H_

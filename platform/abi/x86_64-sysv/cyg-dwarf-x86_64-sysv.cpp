@@ -18,7 +18,7 @@
 #include <mutex>
 #include <vector>
 
-#include "platform/x86_64-sysv/cyg-dwarf-plan-x86_64-sysv.h"
+#include "platform/abi/x86_64-sysv/cyg-dwarf-plan-x86_64-sysv.h"
 
 namespace MockItNow {
 namespace internal {
