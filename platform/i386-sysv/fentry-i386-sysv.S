@@ -41,6 +41,21 @@
 #define DATA(sym) sym-.Lpc_base(%eax)
 #endif
 
+/* VEC_STORE op, w: store vector argument registers 0-2 of width w (x or y:
+ * xmm or ymm) into their 32-byte slots with the aligned move op; VEC_LOAD
+ * op, w: load them back from the same slots. */
+        .macro  VEC_STORE op, w
+        .irp    n, 0, 1, 2                   /* the three vector argument regs*/
+        \op     %\w\()mm\n, VEC+\n*32(%esp) /* register n into slot n        */
+        .endr
+        .endm
+
+        .macro  VEC_LOAD op, w
+        .irp    n, 0, 1, 2                   /* the three vector argument regs*/
+        \op     VEC+\n*32(%esp), %\w\()mm\n /* slot n back into register n   */
+        .endr
+        .endm
+
         .text
         .globl  __fentry__
         .type   __fentry__, @function
@@ -87,14 +102,10 @@ __fentry__:
 #endif
         jb      .Lcall                       /* 0: no SSE, nothing to save    */
         ja      .Lsave_ymm                   /* 2: AVX                        */
-        movaps  %xmm0, VEC+0*32(%esp)        /* 1: SSE, vector args xmm0-2    */
-        movaps  %xmm1, VEC+1*32(%esp)
-        movaps  %xmm2, VEC+2*32(%esp)
-        jmp     .Lcall
+        VEC_STORE movaps, x                  /* 1: SSE, vector args xmm0-2    */
+        jmp     .Lcall                       /* saved: skip the AVX form      */
 .Lsave_ymm:
-        vmovaps %ymm0, VEC+0*32(%esp)        /* full 256-bit vector args      */
-        vmovaps %ymm1, VEC+1*32(%esp)
-        vmovaps %ymm2, VEC+2*32(%esp)
+        VEC_STORE vmovaps, y                 /* full 256-bit vector args      */
 .Lcall:
         movl    4(%ebp), %eax                /* the site (our return address) */
         movl    %eax, 0(%esp)                /* dispatcher argument 1         */
@@ -112,14 +123,10 @@ __fentry__:
 #endif
         jb      .Lgprs
         ja      .Lload_ymm
-        movaps  VEC+0*32(%esp), %xmm0        /* SSE: xmm0-2 back              */
-        movaps  VEC+1*32(%esp), %xmm1
-        movaps  VEC+2*32(%esp), %xmm2
-        jmp     .Lgprs
+        VEC_LOAD movaps, x                   /* SSE: xmm0-2 back              */
+        jmp     .Lgprs                       /* loaded: skip the AVX form     */
 .Lload_ymm:
-        vmovaps VEC+0*32(%esp), %ymm0        /* AVX: ymm0-2 back              */
-        vmovaps VEC+1*32(%esp), %ymm1
-        vmovaps VEC+2*32(%esp), %ymm2
+        VEC_LOAD vmovaps, y                  /* AVX: ymm0-2 back              */
 .Lgprs:
         movl    ANSWER(%esp), %eax           /* the answer                    */
         testl   %eax, %eax                   /* redirect?                     */

@@ -19,6 +19,22 @@
 #define SAVE_SIZE 640
 #define VEC 128
 
+/* VEC_STORE op, w: store vector argument registers 0-7 of width w (x, y or
+ * z: xmm, ymm or zmm) into their 64-byte slots of the saved block with the
+ * aligned move op; VEC_LOAD op, w: load them back from the same slots. One
+ * slot a register whatever the width, so every width uses the same offsets. */
+        .macro  VEC_STORE op, w
+        .irp    n, 0, 1, 2, 3, 4, 5, 6, 7    /* the eight vector argument regs*/
+        \op     %\w\()mm\n, VEC+\n*64(%rsp) /* register n into slot n        */
+        .endr
+        .endm
+
+        .macro  VEC_LOAD op, w
+        .irp    n, 0, 1, 2, 3, 4, 5, 6, 7    /* the eight vector argument regs*/
+        \op     VEC+\n*64(%rsp), %\w\()mm\n /* slot n back into register n   */
+        .endr
+        .endm
+
 /* SAVE_ARGS: store every argument register into the saved block at (%rsp)
  * (64-byte aligned, SAVE_SIZE bytes); RESTORE_ARGS: load them all back, bit
  * for bit. Shared by __fentry__'s slow path and the fast redirect's entry. */
@@ -34,34 +50,13 @@
         cmpb    $1, mockitnow_vector_mode(%rip) /* which vector width?        */
         ja      .Lsave_zmm\@                   /* 2: AVX-512                    */
         je      .Lsave_ymm\@                   /* 1: AVX                        */
-        movaps  %xmm0, VEC+0*64(%rsp)        /* 0: SSE only, xmm0..xmm7       */
-        movaps  %xmm1, VEC+1*64(%rsp)
-        movaps  %xmm2, VEC+2*64(%rsp)
-        movaps  %xmm3, VEC+3*64(%rsp)
-        movaps  %xmm4, VEC+4*64(%rsp)
-        movaps  %xmm5, VEC+5*64(%rsp)
-        movaps  %xmm6, VEC+6*64(%rsp)
-        movaps  %xmm7, VEC+7*64(%rsp)
-        jmp     .Lcall\@
+        VEC_STORE movaps, x                  /* 0: SSE only, xmm0..xmm7       */
+        jmp     .Lcall\@                      /* saved: skip the wider widths  */
 .Lsave_ymm\@:
-        vmovaps %ymm0, VEC+0*64(%rsp)        /* full 256-bit argument regs    */
-        vmovaps %ymm1, VEC+1*64(%rsp)
-        vmovaps %ymm2, VEC+2*64(%rsp)
-        vmovaps %ymm3, VEC+3*64(%rsp)
-        vmovaps %ymm4, VEC+4*64(%rsp)
-        vmovaps %ymm5, VEC+5*64(%rsp)
-        vmovaps %ymm6, VEC+6*64(%rsp)
-        vmovaps %ymm7, VEC+7*64(%rsp)
-        jmp     .Lcall\@
+        VEC_STORE vmovaps, y                 /* full 256-bit argument regs    */
+        jmp     .Lcall\@                      /* saved: skip the wider widths  */
 .Lsave_zmm\@:
-        vmovaps %zmm0, VEC+0*64(%rsp)        /* full 512-bit argument regs    */
-        vmovaps %zmm1, VEC+1*64(%rsp)
-        vmovaps %zmm2, VEC+2*64(%rsp)
-        vmovaps %zmm3, VEC+3*64(%rsp)
-        vmovaps %zmm4, VEC+4*64(%rsp)
-        vmovaps %zmm5, VEC+5*64(%rsp)
-        vmovaps %zmm6, VEC+6*64(%rsp)
-        vmovaps %zmm7, VEC+7*64(%rsp)
+        VEC_STORE vmovaps, z                 /* full 512-bit argument regs    */
 .Lcall\@:
         .endm
 
@@ -82,34 +77,13 @@
         cmpb    $1, mockitnow_vector_mode(%rip) /* restore the same width     */
         ja      .Lload_zmm\@
         je      .Lload_ymm\@
-        movaps  VEC+0*64(%rsp), %xmm0        /* SSE: xmm0..xmm7 back          */
-        movaps  VEC+1*64(%rsp), %xmm1
-        movaps  VEC+2*64(%rsp), %xmm2
-        movaps  VEC+3*64(%rsp), %xmm3
-        movaps  VEC+4*64(%rsp), %xmm4
-        movaps  VEC+5*64(%rsp), %xmm5
-        movaps  VEC+6*64(%rsp), %xmm6
-        movaps  VEC+7*64(%rsp), %xmm7
-        jmp     .Lgprs\@
+        VEC_LOAD movaps, x                   /* SSE: xmm0..xmm7 back          */
+        jmp     .Lgprs\@                      /* loaded: skip the wider widths */
 .Lload_ymm\@:
-        vmovaps VEC+0*64(%rsp), %ymm0        /* AVX: ymm0..ymm7 back          */
-        vmovaps VEC+1*64(%rsp), %ymm1
-        vmovaps VEC+2*64(%rsp), %ymm2
-        vmovaps VEC+3*64(%rsp), %ymm3
-        vmovaps VEC+4*64(%rsp), %ymm4
-        vmovaps VEC+5*64(%rsp), %ymm5
-        vmovaps VEC+6*64(%rsp), %ymm6
-        vmovaps VEC+7*64(%rsp), %ymm7
-        jmp     .Lgprs\@
+        VEC_LOAD vmovaps, y                  /* AVX: ymm0..ymm7 back          */
+        jmp     .Lgprs\@                      /* loaded: skip the wider widths */
 .Lload_zmm\@:
-        vmovaps VEC+0*64(%rsp), %zmm0        /* AVX-512: zmm0..zmm7 back      */
-        vmovaps VEC+1*64(%rsp), %zmm1
-        vmovaps VEC+2*64(%rsp), %zmm2
-        vmovaps VEC+3*64(%rsp), %zmm3
-        vmovaps VEC+4*64(%rsp), %zmm4
-        vmovaps VEC+5*64(%rsp), %zmm5
-        vmovaps VEC+6*64(%rsp), %zmm6
-        vmovaps VEC+7*64(%rsp), %zmm7
+        VEC_LOAD vmovaps, z                  /* AVX-512: zmm0..zmm7 back      */
 .Lgprs\@:
         movq    0(%rsp), %rdi                /* integer arguments back        */
         movq    8(%rsp), %rsi
