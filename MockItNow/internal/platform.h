@@ -6,7 +6,7 @@
 //      first instruction of every instrumented function. Fast path: test the
 //      byte `mockitnow_active`, return. Slow path: save every argument
 //      register (and vector state sized by `mockitnow_vector_mode`), call
-//      `mockitnow_dispatch(site, saved)`, restore every register exactly, then
+//      `mockitnow_dispatch(site)`, restore every register exactly, then
 //      either return into the body (dispatch returned null) or drop the return
 //      address into the body and jump to the returned typed target, so the
 //      target sees the caller's arguments exactly as the caller placed them.
@@ -47,12 +47,13 @@ extern unsigned char mockitnow_site_filter[1 << 16];
 // 0 = SSE (xmm), 1 = AVX (ymm), 2 = AVX-512 (zmm); i386 ports ignore it.
 extern unsigned char mockitnow_vector_mode;
 // Called by the thunk's slow path. `site` is the thunk's return address (the
-// instruction after the hook call); `saved` points at the saved registers.
-// Returns the address to jump to instead of the body, or null to continue.
-void* mockitnow_dispatch(void* site, void* saved);
+// instruction after the hook call). The saved registers stay the thunk's own:
+// the dispatcher never reads them. Returns the address to jump to instead of
+// the body, or null to continue.
+void* mockitnow_dispatch(void* site);
 // Called by the fast redirect's entry (Mocker::SetFastRedirect): slot k's
 // answer, the typed target or the function's site (its real body).
-void* mockitnow_fast_dispatch(unsigned slot, void* saved);
+void* mockitnow_fast_dispatch(unsigned slot);
 // The thunk itself; declared so registration can check where a hook call goes.
 void __fentry__();
 }

@@ -117,8 +117,7 @@ void SetAllThreadsSession(Session* s, bool on) {
 
 // The thunk's slow path lands here: decide in a few loads whether this call
 // is redirected, and to which typed trampoline.
-extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site,
-                                                                          void*) {
+extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site) {
   using namespace MockItNow::internal;
   ThreadState& ts = TS();
   if (ts.guard) return nullptr;
@@ -164,8 +163,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
 // (another thread, a guard, an ended session, a slot whose owner just left)
 // is the ordinary dispatch of the slot's site, the same rules as the thunk.
 // The answer is where to jump: the typed target, or the site (real body).
-extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(unsigned k,
-                                                                               void* saved) {
+extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(unsigned k) {
   using namespace MockItNow::internal;
   FastSlot& slot = FastSlots()[k];
   ThreadState& ts = TS();
@@ -177,6 +175,6 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(u
     }
   }
   void* site = const_cast<unsigned char*>(slot.site.load(std::memory_order_relaxed));
-  void* target = mockitnow_dispatch(site, saved);
+  void* target = mockitnow_dispatch(site);
   return target ? target : site;
 }

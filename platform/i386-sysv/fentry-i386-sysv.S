@@ -20,8 +20,9 @@
  * Frame of the slow path (ebp = frame base, esp 32-byte aligned):
  *     4(%ebp)   site; overwritten with the target on a redirect
  *     0(%ebp)   the caller's ebp
- *   0(%esp)     dispatcher argument 1: site
- *   4(%esp)     dispatcher argument 2: pointer to the saved block
+ *   0(%esp)     the dispatcher's argument: site
+ *   4(%esp)     unused up to 16: the call wants esp 16-byte aligned, and
+ *               the 32-byte alignment the vector slots need gives that
  *  16(%esp)     saved block: eax, ecx, edx (12 bytes), then the answer
  *  32(%esp)     vector registers 0-2, one 32-byte slot each (96 bytes)
  *
@@ -88,7 +89,7 @@ __fentry__:
         movl    %esp, %ebp                   /* ebp = frame base              */
         .cfi_def_cfa_register %ebp
         andl    $-32, %esp                   /* align: aligned vector slots, 16-byte call alignment */
-        subl    $FRAME, %esp                 /* room for args, saved block, vectors */
+        subl    $FRAME, %esp                 /* room for the arg, saved block, vectors */
         movl    %eax, GPR+0(%esp)            /* regparm arg 1                 */
         movl    %ecx, GPR+4(%esp)            /* regparm 3 / fastcall 1 / this */
         movl    %edx, GPR+8(%esp)            /* regparm 2 / fastcall 2        */
@@ -108,10 +109,8 @@ __fentry__:
         VEC_STORE vmovaps, y                 /* full 256-bit vector args      */
 .Lcall:
         movl    4(%ebp), %eax                /* the site (our return address) */
-        movl    %eax, 0(%esp)                /* dispatcher argument 1         */
-        leal    GPR(%esp), %eax              /* the saved block               */
-        movl    %eax, 4(%esp)                /* dispatcher argument 2         */
-        call    mockitnow_dispatch           /* C++: null or a target address */
+        movl    %eax, 0(%esp)                /* the dispatcher's argument     */
+        call    mockitnow_dispatch           /* C++: null or a target address; esp 32-byte aligned here */
         movl    %eax, ANSWER(%esp)           /* keep the answer               */
 #ifdef __PIC__
         call    .Lpc_load                    /* eax = PC (reloaded below)     */

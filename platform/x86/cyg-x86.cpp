@@ -137,7 +137,7 @@ struct WindowClosed {
 };
 
 __attribute__((noinline)) void Enter(void* fn, void* ra) {
-  void* target = mockitnow_dispatch(fn, nullptr);
+  void* target = mockitnow_dispatch(fn);
   if (!target) return;
   ThreadState& ts = TS();
   ts.guard = true;  // before the pop: a handler from here on runs the real function

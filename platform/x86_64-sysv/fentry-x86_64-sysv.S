@@ -122,8 +122,7 @@ __fentry__:
 
 .Lslow:
         ENTER_AND_SAVE
-        movq    8(%rbp), %rdi                /* arg 1: site (our return addr) */
-        movq    %rsp, %rsi                   /* arg 2: the saved block        */
+        movq    8(%rbp), %rdi                /* the argument: site (our return addr) */
         call    mockitnow_dispatch           /* C++: null or a target address */
         movq    %rax, 64(%rsp)               /* keep the answer               */
         RESTORE_ARGS
@@ -177,7 +176,7 @@ mockitnow_fast_stubs:
 
 /* The common fast path. r11d = slot index; every argument register is the
  * caller's. Saves them like __fentry__'s slow path, asks
- * mockitnow_fast_dispatch(k, saved) where to go (the mock's trampoline, or
+ * mockitnow_fast_dispatch(k) where to go (the mock's trampoline, or
  * the function's site = the real body just after the pad), restores them
  * bit for bit and tail-jumps there with the caller's return address on top
  * of the stack, untouched. */
@@ -188,8 +187,7 @@ mockitnow_fast_stubs:
 mockitnow_fast_entry:
         .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
         ENTER_AND_SAVE
-        movl    %r11d, %edi                  /* arg 1: the slot index         */
-        movq    %rsp, %rsi                   /* arg 2: the saved block        */
+        movl    %r11d, %edi                  /* the argument: the slot index  */
         call    mockitnow_fast_dispatch      /* C++: the address to go to     */
         movq    %rax, 64(%rsp)               /* keep the answer               */
         RESTORE_ARGS
