@@ -20,8 +20,9 @@
  * Frame of the slow path (ebp = frame base, esp 32-byte aligned):
  *     4(%ebp)   site; overwritten with the target on a redirect
  *     0(%ebp)   the caller's ebp
- *   0(%esp)     dispatcher argument 1: site
- *   4(%esp)     dispatcher argument 2: pointer to the saved block
+ *   0(%esp)     the dispatcher's argument: site
+ *   4(%esp)     unused up to 16: the call wants esp 16-byte aligned, and
+ *               the 32-byte alignment the vector slots need gives that
  *  16(%esp)     saved block: eax, ecx, edx (12 bytes), then the answer
  *  32(%esp)     vector registers 0-2, one 32-byte slot each (96 bytes)
  *
@@ -40,6 +41,21 @@
 /* PC-relative form of `sym`, with the current PC in %eax at .Lpc_base. */
 #define DATA(sym) sym-.Lpc_base(%eax)
 #endif
+
+/* VEC_STORE op, w: store vector argument registers 0-2 of width w (x or y:
+ * xmm or ymm) into their 32-byte slots with the aligned move op; VEC_LOAD
+ * op, w: load them back from the same slots. */
+        .macro  VEC_STORE op, w
+        .irp    n, 0, 1, 2                   /* the three vector argument regs*/
+        \op     %\w\()mm\n, VEC+\n*32(%esp) /* register n into slot n        */
+        .endr
+        .endm
+
+        .macro  VEC_LOAD op, w
+        .irp    n, 0, 1, 2                   /* the three vector argument regs*/
+        \op     VEC+\n*32(%esp), %\w\()mm\n /* slot n back into register n   */
+        .endr
+        .endm
 
         .text
         .globl  __fentry__
@@ -73,7 +89,7 @@ __fentry__:
         movl    %esp, %ebp                   /* ebp = frame base              */
         .cfi_def_cfa_register %ebp
         andl    $-32, %esp                   /* align: aligned vector slots, 16-byte call alignment */
-        subl    $FRAME, %esp                 /* room for args, saved block, vectors */
+        subl    $FRAME, %esp                 /* room for the arg, saved block, vectors */
         movl    %eax, GPR+0(%esp)            /* regparm arg 1                 */
         movl    %ecx, GPR+4(%esp)            /* regparm 3 / fastcall 1 / this */
         movl    %edx, GPR+8(%esp)            /* regparm 2 / fastcall 2        */
@@ -87,20 +103,14 @@ __fentry__:
 #endif
         jb      .Lcall                       /* 0: no SSE, nothing to save    */
         ja      .Lsave_ymm                   /* 2: AVX                        */
-        movaps  %xmm0, VEC+0*32(%esp)        /* 1: SSE, vector args xmm0-2    */
-        movaps  %xmm1, VEC+1*32(%esp)
-        movaps  %xmm2, VEC+2*32(%esp)
-        jmp     .Lcall
+        VEC_STORE movaps, x                  /* 1: SSE, vector args xmm0-2    */
+        jmp     .Lcall                       /* saved: skip the AVX form      */
 .Lsave_ymm:
-        vmovaps %ymm0, VEC+0*32(%esp)        /* full 256-bit vector args      */
-        vmovaps %ymm1, VEC+1*32(%esp)
-        vmovaps %ymm2, VEC+2*32(%esp)
+        VEC_STORE vmovaps, y                 /* full 256-bit vector args      */
 .Lcall:
         movl    4(%ebp), %eax                /* the site (our return address) */
-        movl    %eax, 0(%esp)                /* dispatcher argument 1         */
-        leal    GPR(%esp), %eax              /* the saved block               */
-        movl    %eax, 4(%esp)                /* dispatcher argument 2         */
-        call    mockitnow_dispatch           /* C++: null or a target address */
+        movl    %eax, 0(%esp)                /* the dispatcher's argument     */
+        call    mockitnow_dispatch           /* C++: null or a target address; esp 32-byte aligned here */
         movl    %eax, ANSWER(%esp)           /* keep the answer               */
 #ifdef __PIC__
         call    .Lpc_load                    /* eax = PC (reloaded below)     */
@@ -112,14 +122,10 @@ __fentry__:
 #endif
         jb      .Lgprs
         ja      .Lload_ymm
-        movaps  VEC+0*32(%esp), %xmm0        /* SSE: xmm0-2 back              */
-        movaps  VEC+1*32(%esp), %xmm1
-        movaps  VEC+2*32(%esp), %xmm2
-        jmp     .Lgprs
+        VEC_LOAD movaps, x                   /* SSE: xmm0-2 back              */
+        jmp     .Lgprs                       /* loaded: skip the AVX form     */
 .Lload_ymm:
-        vmovaps VEC+0*32(%esp), %ymm0        /* AVX: ymm0-2 back              */
-        vmovaps VEC+1*32(%esp), %ymm1
-        vmovaps VEC+2*32(%esp), %ymm2
+        VEC_LOAD vmovaps, y                  /* AVX: ymm0-2 back              */
 .Lgprs:
         movl    ANSWER(%esp), %eax           /* the answer                    */
         testl   %eax, %eax                   /* redirect?                     */

@@ -189,7 +189,7 @@ bool ReadArguments(Registration* reg, const Walk& w) {
 }
 
 __attribute__((noinline)) void Enter(void* fn, void* ra) {
-  void* target = mockitnow_dispatch(fn, nullptr);
+  void* target = mockitnow_dispatch(fn);
   if (!target) return;
   ThreadState& ts = ThisThread();
   ts.guard = true;  // before the pop: a handler from here on runs the real function
