@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 
@@ -115,10 +116,22 @@ void BM_MockedReturnFast(benchmark::State& state) {
 }
 BENCHMARK(BM_MockedReturnFast);
 
+// Counts what the Mockers report (and prints it): a benchmark whose replay
+// failed measured something else.
+struct CountFailures : MockItNow::Reporter {
+  unsigned count = 0;
+  void ReportFailure(const MockItNow::Failure& failure) override {
+    ++count;
+    std::fprintf(stderr, "%s\n", failure.message.c_str());
+  }
+};
+
 // REPLAY of kReplayCalls recorded calls; manual time = replay only, per call.
 void Replay(benchmark::State& state, bool ignore_args, int calls = kReplayCalls,
             bool ordered = true) {
   unsigned long long allocs = 0;
+  CountFailures failures;
+  MockItNow::Reporter* previous = MockItNow::SetReporter(&failures);
   for (auto _ : state) {
     MockItNow::Mocker mocker;
     mocker.Register(&Subject_mocked, "Subject_mocked");
@@ -140,8 +153,9 @@ void Replay(benchmark::State& state, bool ignore_args, int calls = kReplayCalls,
     const double t1 = ThreadSeconds();
     allocs += g_allocations.load() - a0;
     state.SetIterationTime((t1 - t0) / calls);
-    if (mocker.session().failures) state.SkipWithError("replay reported failures");
+    if (failures.count) state.SkipWithError("replay reported failures");
   }
+  MockItNow::SetReporter(previous);
   state.counters["allocs_per_call"] =
       static_cast<double>(allocs) / (static_cast<double>(state.iterations()) * calls);
 }
