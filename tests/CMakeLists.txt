@@ -303,6 +303,27 @@ add_subdirectory(hardcases)
 # The Catch2 and doctest reporters (label `reporters`).
 add_subdirectory(reporters)
 
+# The benchmark suite (bench/, its own project) still builds and its named
+# benchmarks run without an error (label `bench`). On the x86-64 Release legs
+# of the normal backend only: bench/run is an x86-64 -O2 build, and each
+# compiler is covered once.
+if(CMAKE_SIZEOF_VOID_P EQUAL 8 AND CMAKE_BUILD_TYPE STREQUAL "Release" AND
+   MOCKITNOW_BACKEND STREQUAL "fentry" AND NOT MOCKITNOW_PATCHABLE_TESTS AND
+   NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME bench.builds_and_runs
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/bench_smoke
+      -DC_COMPILER=${CMAKE_C_COMPILER}
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBenchSmoke.cmake)
+  set_tests_properties(bench.builds_and_runs PROPERTIES
+    LABELS bench
+    TIMEOUT 900
+    RUN_SERIAL ON)  # it builds a project: do not compete with other tests
+endif()
+
 # The refusals are static_asserts in words, and the first error.
 # They depend on the compiler only (not on the build type, the ABI or the
 # backend), so they run on the Debug legs of the normal backend, where each

@@ -1,0 +1,39 @@
+# cmake -P script (test bench.builds_and_runs): the benchmark suite, its own
+# CMake project, configures and builds with this build's compilers, and every
+# benchmark whose name issue-tracked checks rely on runs once without an error
+# (a mock that did not answer, a replay that reported failures). Timings are
+# bench/run's business: here each runs for a few milliseconds.
+# Variables: SOURCE_DIR, WORK_DIR, C_COMPILER, CXX_COMPILER, LAUNCHER
+cmake_minimum_required(VERSION 3.20)
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "bench smoke: ${what} failed (${rc})\n${out}\n${err}")
+  endif()
+endfunction()
+
+run("configure" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/bench -B ${WORK_DIR} -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+    "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG"
+    -DCMAKE_C_COMPILER_LAUNCHER=${LAUNCHER} -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+run("build" ${CMAKE_COMMAND} --build ${WORK_DIR} -j2)
+
+set(names BM_MockedReturn BM_MockedReturnFast BM_ReplayStrict BM_ReplayIgnoreArgs BM_Spy
+          BM_GMock BM_GMockNiceOnCall BM_HippoMocksFree BM_HippoMocksInterface BM_Trompeloeil)
+list(JOIN names "|" filter)
+set(json ${WORK_DIR}/smoke.json)
+run("the benchmarks" ${WORK_DIR}/mockitnow_bench "--benchmark_filter=^(${filter})(/|$)"
+    --benchmark_min_time=0.01 --benchmark_out=${json} --benchmark_out_format=json)
+file(READ ${json} report)
+foreach(name IN LISTS names)
+  if(NOT report MATCHES "\"name\": \"${name}[\"/]")
+    message(FATAL_ERROR "bench smoke: ${name} did not run")
+  endif()
+endforeach()
+if(report MATCHES "\"error_occurred\": true")
+  string(REGEX MATCH "\"name\": \"[^\"]*\",[^}]*\"error_occurred\": true[^}]*" bad "${report}")
+  message(FATAL_ERROR "bench smoke: a benchmark reported an error:\n${bad}")
+endif()
+list(LENGTH names n)
+message(STATUS "bench smoke: ${n} benchmarks ran without an error")
