@@ -141,8 +141,7 @@ struct WindowClosed {
 // Whether this hook call is one the mock takes: the registered function's
 // own frame, not the call-through's entry, an inlined copy or a frame the
 // unwinder cannot leave. Otherwise the hook returns and the body runs.
-bool TakesThisCall(Registration* reg, void* ra, Walk* w) {
-  ThreadState& ts = ThisThread();
+bool TakesThisCall(ThreadState& ts, Registration* reg, void* ra, Walk* w) {
   if (ts.bypass == reg->entry) {  // call-through: this entry runs the real body
     ts.bypass = nullptr;
     return false;
@@ -174,11 +173,10 @@ bool TakesThisCall(Registration* reg, void* ra, Walk* w) {
 
 // x86-64, where the debug information says where the arguments are: copies
 // them for FinishWithArgs, or says why not (kept for the messages).
-bool ReadArguments(Registration* reg, const Walk& w) {
+bool ReadArguments(ArgsCall& to, Registration* reg, const Walk& w) {
   if (!reg->backend_state) return false;
   GuardScope guard;  // the message may run instrumented inline code
   std::string why;
-  ArgsCall& to = CygTS().args_call;
   if (CygArgsRead(reg->backend_state.get(), w.frame, &to, &why)) {
     to.reg = reg;
     return true;
@@ -196,9 +194,10 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
   WindowClosed closed{ts};
   const ThreadState::Handoff handoff = PopHandoff(ts);
   Registration* reg = handoff.reg;
-  CygTS().pin = handoff.pin;  // to Decide or FinishWithArgs, or released below
+  CygThreadState& cyg = CygTS();
+  cyg.pin = handoff.pin;  // to Decide or FinishWithArgs, or released below
   Walk w;
-  if (!TakesThisCall(reg, ra, &w)) {
+  if (!TakesThisCall(ts, reg, ra, &w)) {
     PinScope done(TakePin());
     return;
   }
@@ -210,7 +209,7 @@ __attribute__((noinline)) void Enter(void* fn, void* ra) {
     mockitnow_cyg_resume(w.regs, target);
   }
   const BackendEnds& ends = *reg->backend_ends;
-  if (ReadArguments(reg, w)) {
+  if (ReadArguments(cyg.args_call, reg, w)) {
     closed.armed = false;  // FinishWithArgs lowers the guard
     mockitnow_cyg_resume(w.regs, ends.args_target);
   }
