@@ -49,7 +49,8 @@ file(GLOB MOCKITNOW_PLATFORM_SOURCES CONFIGURE_DEPENDS
   ${_mockitnow_platform}/abi/${MOCKITNOW_ABI}/${_mockitnow_hook}-*.cpp
   ${_mockitnow_platform}/backend/${MOCKITNOW_BACKEND}/*-${MOCKITNOW_ISA}.cpp)
 list(APPEND MOCKITNOW_PLATFORM_SOURCES
-  ${_mockitnow_platform}/objfmt/${MOCKITNOW_OBJFMT}/symbols-${MOCKITNOW_OBJFMT}.cpp)
+  ${_mockitnow_platform}/objfmt/${MOCKITNOW_OBJFMT}/symbols-${MOCKITNOW_OBJFMT}.cpp
+  ${_mockitnow_platform}/os/${MOCKITNOW_OS}/memory-${MOCKITNOW_OS}.cpp)
 # Holding the other threads while a patchable pad of several NOPs is
 # rewritten: fentry only (the instrument-functions backend patches nothing).
 if(MOCKITNOW_BACKEND STREQUAL "fentry")
@@ -75,7 +76,6 @@ if(MOCKITNOW_LIBDW_INCLUDE AND MOCKITNOW_LIBDW)
   set(_mockitnow_libdw_ok ${MOCKITNOW_LIBDW_LINKS})
 endif()
 if(_mockitnow_libdw_ok)
-  # The DWARF index, and its two readers: inlined copies, signatures.
   # The DWARF index, the inlined copies found in it, the signatures read from it.
   set(_elf ${_mockitnow_platform}/objfmt/elf)
   list(APPEND MOCKITNOW_PLATFORM_SOURCES

@@ -177,7 +177,7 @@ TEST(MembersVirtual, RegisterByNameOfAHiddenVtableIsAClearError) {
   MockItNow::Mocker mocker;
   std::string msg = UsageMessage([] { REGISTER(Hidden::Value); });
   EXPECT_TRUE(Contains(msg, "cannot register Hidden::Value")) << msg;
-  EXPECT_TRUE(Contains(msg, "vtable of Hidden is not visible to dlsym")) << msg;
+  EXPECT_TRUE(Contains(msg, "vtable of Hidden is not visible in the symbol tables")) << msg;
   EXPECT_TRUE(Contains(msg, "REGISTER_VIRTUAL(object, Class::Method)")) << msg;
   // The documented alternative works.
   Hidden h;

@@ -208,6 +208,36 @@ std::vector<std::string> FindInlinedOnly(const std::string& name);
 // reads a byte there: a data address or a bad cast is refused, not decoded.
 bool IsExecutableCode(const void* p);
 
+// What the loader knows of an address (ELF: dladdr).
+struct AddressInfo {
+  std::string module;           // the loaded module's path ("" if unknown)
+  bool own_module = false;      // the module MockItNow itself is linked into
+  std::string exported_symbol;  // the exported symbol at or below it, mangled; may be ""
+};
+// Implemented by platform/objfmt/<format>: false if `p` is in no loaded module.
+bool DescribeAddress(const void* p, AddressInfo* out);
+// Implemented by platform/objfmt/<format>: the address of the global symbol
+// `name` (mangled) in any loaded module, or null (ELF: dlsym(RTLD_DEFAULT)).
+const void* LookupGlobalSymbol(const char* name);
+// Implemented by platform/objfmt/<format>: the base an i386 PIC PLT stub's
+// `jmp *disp32(%ebx)` is relative to (ELF: the module's DT_PLTGOT), or 0.
+std::uintptr_t ModulePltGot(const void* p);
+
+// Implemented by platform/os/<os>: code pages, for patching pads.
+std::uintptr_t PageSize();
+enum class PageAccess { kReadExecute, kReadWrite, kReadWriteExecute };
+// Sets the pages that [lo, hi) touches to `access`. False: the system
+// refused; LastOsError() says why (nothing is allocated here: other threads
+// may be held, one of them holding the allocator's lock).
+bool ProtectPages(std::uintptr_t lo, std::uintptr_t hi, PageAccess access);
+// A read-write page mapped exactly at `address` (page-aligned), or null if
+// that address is taken or the system will not map it.
+void* MapPageAt(std::uintptr_t address);
+void UnmapPage(void* page);
+// The calling thread's last system error code, and its text.
+int LastOsError();
+std::string OsErrorText(int code);
+
 // Implemented by platform/abi/<abi>: one-time CPU feature selection.
 void PlatformInit();
 

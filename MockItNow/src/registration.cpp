@@ -2,9 +2,9 @@
 // signature, folded or cloned code, inlined copies), arming and disarming
 // patchable pads, and a session's start and end. The table the dispatcher
 // looks registrations up in is site_table.cpp.
-#include <dlfcn.h>
 
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -30,17 +30,20 @@ std::once_flag g_platform_once;
 // slot, say, leads to __cxa_pure_virtual in libstdc++, and that reason is
 // still the right one there.
 std::string ForeignModuleHint(const void* code) {
-  Dl_info self{}, where{};
-  if (!code || !dladdr(reinterpret_cast<const void*>(&KindName), &self) ||
-      !dladdr(code, &where) || !where.dli_fname || where.dli_fbase == self.dli_fbase) {
-    return "";
-  }
-  std::string path = where.dli_fname;
-  std::string base = path.substr(path.find_last_of('/') + 1);
-  static const char* const kSystem[] = {"libc.so", "libm.so", "libstdc++.so", "libgcc_s.so",
-                                        "libpthread.so", "libdl.so", "librt.so", "ld-linux"};
+  AddressInfo where;
+  if (!DescribeAddress(code, &where) || where.module.empty() || where.own_module) return "";
+  const std::string& path = where.module;
+  std::string base = path.substr(path.find_last_of("/\\") + 1);
+  // Linux's C and C++ runtimes, and Windows' (matched case-blind there).
+  static const char* const kSystem[] = {
+      "libc.so",      "libm.so",  "libstdc++.so", "libgcc_s.so", "libpthread.so",
+      "libdl.so",     "librt.so", "ld-linux",     "kernel32",    "kernelbase",
+      "ntdll",        "msvcrt",   "ucrtbase",     "libstdc++-",  "libgcc_s_",
+      "libwinpthread"};
+  std::string lower = base;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   bool system = false;
-  for (const char* prefix : kSystem) system = system || base.rfind(prefix, 0) == 0;
+  for (const char* prefix : kSystem) system = system || lower.rfind(prefix, 0) == 0;
   if (system) {
     return "; it is defined in " + base + " (" + path +
            "), a system library, which is not code under test and has no hook: mock the "
@@ -210,9 +213,10 @@ std::string RegistrationName(const void* fn, const std::string& what,
                              const SignatureInfo& sig) {
   std::string name = what;
   if (name.empty()) {
-    Dl_info dl;
-    name = dladdr(fn, &dl) && dl.dli_sname ? Prettify(Demangle(dl.dli_sname))
-                                           : PrintPointer(fn);
+    AddressInfo at;
+    name = DescribeAddress(fn, &at) && !at.exported_symbol.empty()
+               ? Prettify(Demangle(at.exported_symbol.c_str()))
+               : PrintPointer(fn);
   }
   return name + sig.pretty_params();
 }
@@ -365,10 +369,10 @@ const void* ResolveVirtual(const std::type_info& cls, std::size_t offset,
     std::memcpy(&vtable, object, sizeof vtable);
   } else {
     std::string sym = std::string("_ZTV") + cls.name();
-    const void* v = dlsym(RTLD_DEFAULT, sym.c_str());
+    const void* v = LookupGlobalSymbol(sym.c_str());
     if (!v) {
       *error = "it is a virtual member and the vtable of " + Prettify(Demangle(cls.name())) +
-               " is not visible to dlsym; register the implementation through an "
+               " is not visible in the symbol tables; register the implementation through an "
                "object with REGISTER_VIRTUAL(object, Class::Method), or export the "
                "executable's symbols (ENABLE_EXPORTS)";
       return nullptr;

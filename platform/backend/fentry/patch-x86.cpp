@@ -32,11 +32,7 @@
 //    page; if the system refuses W+X (SELinux execmem, PaX), the store is
 //    done with RW and then RX (strict W^X), and then no other thread may run
 //    code on that page meanwhile.
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <atomic>
-#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -89,18 +85,6 @@ std::vector<const Byte*>& Stubs() {
   return *s;
 }
 
-std::uintptr_t PageSize() {
-  static const std::uintptr_t size = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
-  return size;
-}
-
-bool Protect(std::uintptr_t lo, std::uintptr_t hi, int prot) {
-  const std::uintptr_t ps = PageSize();
-  lo &= ~(ps - 1);
-  hi = (hi + ps - 1) & ~(ps - 1);
-  return mprotect(reinterpret_cast<void*>(lo), hi - lo, prot) == 0;
-}
-
 bool Reachable(const Byte* from_site, const Byte* to) {
   const std::intptr_t d = reinterpret_cast<std::intptr_t>(to) -
                           reinterpret_cast<std::intptr_t>(from_site);
@@ -123,18 +107,18 @@ const Byte* NearStub(const Byte* site, const Byte* hook, std::string* error) {
       const std::uintptr_t off = step * static_cast<std::uintptr_t>(i);
       if (sign < 0 && base < off) continue;
       std::uintptr_t want = sign < 0 ? base - off : base + off;
-      void* p = mmap(reinterpret_cast<void*>(want), ps, PROT_READ | PROT_WRITE,
-                     MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE, -1, 0);
-      if (p == MAP_FAILED) continue;
+      void* p = MapPageAt(want);
+      if (!p) continue;
       auto* b = static_cast<Byte*>(p);
       if (!Reachable(site, b)) {
-        munmap(p, ps);
+        UnmapPage(p);
         continue;
       }
       const Byte jmp[6] = {0xff, 0x25, 0, 0, 0, 0};  // jmp *0(%rip)
       std::memcpy(b, jmp, sizeof jmp);
       std::memcpy(b + 6, &hook, sizeof hook);
-      mprotect(p, ps, PROT_READ | PROT_EXEC);
+      const auto page = reinterpret_cast<std::uintptr_t>(p);
+      ProtectPages(page, page + ps, PageAccess::kReadExecute);
       Stubs().push_back(b);
       return b;
     }
@@ -162,17 +146,17 @@ void CompareExchange16(std::uint64_t* p, std::uint64_t lo, std::uint64_t hi) {
 }
 
 // Writes 5 bytes at `at` in one atomic store where the layout allows it.
-// On failure `*why` says which step failed and `*err` is its errno: nothing
+// On failure `*why` says which step failed and `*err` is the system's error code: nothing
 // is allocated here, as other threads may be held (one may hold the
 // allocator's lock).
 bool StorePadBytes(const Byte* at, const Byte bytes[5], const char** why, int* err) {
   const auto a = reinterpret_cast<std::uintptr_t>(at);
   const std::uintptr_t lo = a & ~std::uintptr_t{15}, hi = a + 5;
-  const int rwx = PROT_READ | PROT_WRITE | PROT_EXEC;
   // Read+write without execute where the system refuses both at once (W^X).
-  if (!Protect(lo, hi, rwx) && !Protect(lo, hi, PROT_READ | PROT_WRITE)) {
-    *why = "mprotect of its code page failed: ";
-    *err = errno;
+  if (!ProtectPages(lo, hi, PageAccess::kReadWriteExecute) &&
+      !ProtectPages(lo, hi, PageAccess::kReadWrite)) {
+    *why = "making its code page writable failed: ";
+    *err = LastOsError();
     return false;
   }
   if ((a & 7) + 5 <= 8) {
@@ -203,9 +187,9 @@ bool StorePadBytes(const Byte* at, const Byte bytes[5], const char** why, int* e
   } else {
     std::memcpy(const_cast<Byte*>(at), bytes, 5);  // see the rule above
   }
-  if (!Protect(lo, hi, PROT_READ | PROT_EXEC)) {
-    *why = "mprotect back to read+execute failed: ";
-    *err = errno;
+  if (!ProtectPages(lo, hi, PageAccess::kReadExecute)) {
+    *why = "setting its code page back to read+execute failed: ";
+    *err = LastOsError();
     return false;
   }
   return true;
@@ -243,7 +227,7 @@ bool WritePad(const Byte* at, const Byte bytes[5], std::string* error) {
   } else if (WhileOtherThreadsHeld(at, at + 5, write, &args, &hold_error)) {
     return true;
   }
-  *error = args.why ? std::string(args.why) + std::strerror(args.err) : hold_error;
+  *error = args.why ? std::string(args.why) + OsErrorText(args.err) : hold_error;
   return false;
 }
 

@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -235,6 +236,57 @@ int InExecutableSegment(struct dl_phdr_info* info, std::size_t, void* arg) {
 bool IsExecutableCode(const void* p) {
   auto address = reinterpret_cast<std::uintptr_t>(p);
   return dl_iterate_phdr(&InExecutableSegment, &address) != 0;
+}
+
+namespace {
+// i386 PIC PLT stubs jump through %ebx, which holds the module's
+// _GLOBAL_OFFSET_TABLE_ (DT_PLTGOT). Found from the module's PT_DYNAMIC; ld.so
+// may or may not have relocated d_ptr in place, so a value outside the
+// module's mapping gets the load bias added.
+struct PltGotQuery {
+  std::uintptr_t address;
+  std::uintptr_t got = 0;
+};
+int FindPltGot(struct dl_phdr_info* info, std::size_t, void* arg) {
+  auto* q = static_cast<PltGotQuery*>(arg);
+  std::uintptr_t lo = ~std::uintptr_t{0}, hi = 0;
+  const ElfW(Dyn)* dyn = nullptr;
+  for (int i = 0; i < info->dlpi_phnum; ++i) {
+    const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+    if (ph.p_type == PT_LOAD) {
+      lo = std::min<std::uintptr_t>(lo, info->dlpi_addr + ph.p_vaddr);
+      hi = std::max<std::uintptr_t>(hi, info->dlpi_addr + ph.p_vaddr + ph.p_memsz);
+    } else if (ph.p_type == PT_DYNAMIC) {
+      dyn = reinterpret_cast<const ElfW(Dyn)*>(info->dlpi_addr + ph.p_vaddr);
+    }
+  }
+  if (q->address < lo || q->address >= hi) return 0;  // another module
+  for (; dyn && dyn->d_tag != DT_NULL; ++dyn) {
+    if (dyn->d_tag != DT_PLTGOT) continue;
+    std::uintptr_t v = dyn->d_un.d_ptr;
+    if (v < lo || v >= hi) v += info->dlpi_addr;
+    q->got = v;
+  }
+  return 1;
+}
+}  // namespace
+
+std::uintptr_t ModulePltGot(const void* p) {
+  PltGotQuery q{reinterpret_cast<std::uintptr_t>(p)};
+  dl_iterate_phdr(&FindPltGot, &q);
+  return q.got;
+}
+
+const void* LookupGlobalSymbol(const char* name) { return dlsym(RTLD_DEFAULT, name); }
+
+bool DescribeAddress(const void* p, AddressInfo* out) {
+  Dl_info self{}, where{};
+  if (!p || !dladdr(p, &where)) return false;
+  out->module = where.dli_fname ? where.dli_fname : "";
+  out->own_module = dladdr(reinterpret_cast<const void*>(&DescribeAddress), &self) &&
+                    where.dli_fbase == self.dli_fbase;
+  out->exported_symbol = where.dli_sname ? where.dli_sname : "";
+  return true;
 }
 
 }  // namespace internal
