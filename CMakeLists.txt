@@ -60,7 +60,10 @@ if(MOCKITNOW_LIBDW_INCLUDE)
   target_include_directories(MockItNow PRIVATE ${MOCKITNOW_LIBDW_INCLUDE})
 endif()
 # Bind PLT entries at load time so registration can follow them.
-target_link_options(MockItNow INTERFACE "LINKER:-z,now")
+if(NOT WIN32)
+  # Bound at load, not lazily: a PLT slot not bound yet leads nowhere known.
+  target_link_options(MockItNow INTERFACE "LINKER:-z,now")
+endif()
 # i386: MockItNow's own objects are position-independent, so they work in a
 # PIE (the default executable of Debian's compilers) as well as in a -no-pie
 # one. Only the code under test needs gcc's -fno-pie (with -mfentry); built
@@ -92,6 +95,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfig.cmake
 # The i386 toolchain file, for 32-bit consumers on an x86-64 host:
 #   cmake -S . -B build --toolchain <prefix>/lib/cmake/MockItNow/toolchains/i386-linux.cmake
 install(FILES cmake/toolchains/i386-linux.cmake
+              cmake/toolchains/win64-mingw-gcc.cmake
+              cmake/toolchains/mingw-common.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow/toolchains)
+install(PROGRAMS tools/wine-run
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow/toolchains)
 # mockitnow.pc for builds without CMake (make + pkg-config).
 include(MockItNowPkgConfig)

@@ -71,7 +71,8 @@ function(mockitnow_shared_gtest src)
     endif()
     file(TOUCH "${_stamp}")
   endif()
-  find_package(GTest CONFIG REQUIRED PATHS "${_dir}/install" NO_DEFAULT_PATH)
+  find_package(GTest CONFIG REQUIRED PATHS "${_dir}/install" NO_DEFAULT_PATH
+               NO_CMAKE_FIND_ROOT_PATH)  # a host path, also when cross-compiling
 endfunction()
 
 macro(mockitnow_find_gtest)

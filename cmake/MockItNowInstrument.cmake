@@ -86,6 +86,11 @@ function(mockitnow_instrument target)
       set(_flags -fpatchable-function-entry=5)
     else()
       set(_flags -pg -mfentry)
+      if(WIN32)
+        # MSVC /Gh's name for the hook; clang has no such flag and calls
+        # __fentry__, which the Windows thunk also answers to.
+        list(APPEND _gnu_flags -mfentry-name=_penter)
+      endif()
     endif()
   elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
     if(MIN_PATCHABLE)

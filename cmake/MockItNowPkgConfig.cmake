@@ -83,7 +83,9 @@ foreach(_lib ${CMAKE_DL_LIBS} ${MOCKITNOW_PLATFORM_LIBS})
   endif()
   list(APPEND MOCKITNOW_PC_LIBS "${_lib}")
 endforeach()
-list(APPEND MOCKITNOW_PC_LIBS "-Wl,-z,now")
+if(NOT WIN32)
+  list(APPEND MOCKITNOW_PC_LIBS "-Wl,-z,now")  # ELF: bind at load (see CMakeLists.txt)
+endif()
 list(JOIN MOCKITNOW_PC_LIBS " " MOCKITNOW_PC_LIBS)
 
 # Everything but the prefix now; the prefix when installing.

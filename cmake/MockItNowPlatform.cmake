@@ -8,26 +8,41 @@
 #   platform/backend/<backend>/*-<isa>.cpp  the hook's C++ side: finding the
 #                                        hook call at an entry, arming it
 #   platform/objfmt/<objfmt>/            symbols and debug information
-#   platform/os/<os>/                    holding threads while code is patched
-# Adding an ABI (Windows is next) is one folder under platform/abi and one
-# line below; what each must implement is in MockItNow/internal/platform.h.
+#   platform/os/<os>/                    memory and page protection, holding
+#                                        threads while code is patched
+# Linux: x86_64-sysv / i386-sysv, elf, linux. Windows (mingw-w64):
+# x86_64-win64, pe, windows. Adding an ABI is one folder under platform/abi
+# and one line below; what each must implement is in
+# MockItNow/internal/platform.h.
 include_guard(GLOBAL)
 
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86|x86)$")
   set(MOCKITNOW_ISA x86)
+else()
+  message(FATAL_ERROR "MockItNow: no port for ${CMAKE_SYSTEM_PROCESSOR}")
+endif()
+if(WIN32 AND MSVC)
+  message(FATAL_ERROR "MockItNow: the MSVC /Gh _penter thunk is not provided yet; "
+                      "build for Windows with mingw-w64 gcc or clang "
+                      "(cmake/toolchains/win64-mingw-gcc.cmake, win64-mingw-clang.cmake)")
+elseif(WIN32)
+  # mingw-w64: the Microsoft x64 convention, PE images, the Win32 API.
+  if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+    set(MOCKITNOW_ABI x86_64-win64)
+  else()
+    message(FATAL_ERROR "MockItNow: the 32-bit Windows (i386-win32) port is not built yet")
+  endif()
+  set(MOCKITNOW_OBJFMT pe)
+  set(MOCKITNOW_OS windows)
+else()
   if(CMAKE_SIZEOF_VOID_P EQUAL 8)
     set(MOCKITNOW_ABI x86_64-sysv)
   else()
     set(MOCKITNOW_ABI i386-sysv)
   endif()
-else()
-  message(FATAL_ERROR "MockItNow: no port for ${CMAKE_SYSTEM_PROCESSOR}")
+  set(MOCKITNOW_OBJFMT elf)
+  set(MOCKITNOW_OS linux)
 endif()
-if(WIN32)
-  message(FATAL_ERROR "MockItNow: the Windows _penter ports are not built yet")
-endif()
-set(MOCKITNOW_OBJFMT elf)
-set(MOCKITNOW_OS linux)
 
 # The hook: `fentry` (-pg -mfentry, before the prologue) or
 # `instrument-functions` (-finstrument-functions, after it; see docs/backends.md).
@@ -41,6 +56,10 @@ elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
 else()
   message(FATAL_ERROR "MockItNow: MOCKITNOW_BACKEND must be fentry or "
                       "instrument-functions, not '${MOCKITNOW_BACKEND}'")
+endif()
+if(WIN32 AND NOT MOCKITNOW_BACKEND STREQUAL "fentry")
+  message(FATAL_ERROR "MockItNow: on Windows the backend is fentry (_penter); "
+                      "the instrument-functions backend is Linux-only")
 endif()
 set(_mockitnow_platform ${CMAKE_CURRENT_LIST_DIR}/../platform)
 file(GLOB MOCKITNOW_PLATFORM_SOURCES CONFIGURE_DEPENDS
@@ -62,9 +81,16 @@ endif()
 # were inlined (every ELF build), and where the instrument-functions hook
 # finds x86-64 arguments. Linked only if it links for this target: the
 # x86-64 libdw-dev of an x86-64 host is no use to an -m32 build.
+set(_mockitnow_libdw_ok OFF)
+if(NOT MOCKITNOW_OBJFMT STREQUAL "elf")
+  # PE images: symbols from the COFF symbol table (objfmt/pe); no DWARF
+  # reader yet, so inlined copies are not looked for.
+  set(MOCKITNOW_HAS_LIBDW OFF)
+  message(STATUS "MockItNow: port ${MOCKITNOW_ABI}, backend ${MOCKITNOW_BACKEND}")
+  return()
+endif()
 find_path(MOCKITNOW_LIBDW_INCLUDE elfutils/libdwfl.h)
 find_library(MOCKITNOW_LIBDW dw)
-set(_mockitnow_libdw_ok OFF)
 if(MOCKITNOW_LIBDW_INCLUDE AND MOCKITNOW_LIBDW)
   include(CheckCXXSourceCompiles)
   set(CMAKE_REQUIRED_INCLUDES ${MOCKITNOW_LIBDW_INCLUDE})

@@ -37,9 +37,28 @@ target_compile_definitions(test_register_symbol PRIVATE
   MOCKITNOW_TEST_HAS_LIBDW=$<BOOL:${MOCKITNOW_HAS_LIBDW}>
   MOCKITNOW_TEST_CYG=$<STREQUAL:${MOCKITNOW_BACKEND},instrument-functions>)
 
+# Windows (mingw-w64, under wine): what is not built there yet, and why
+# (the README's platform section lists the same):
+#   cyg               the instrument-functions backend is Linux-only
+#   functions, nopie, plugin, plugin_hidden
+#                     ELF shared objects: PLT/GOT hooks, dlopen, -no-pie (a
+#                     DLL under test is the Windows counterpart, not built yet)
+#   inlined           reads DWARF with libdw: ELF only
+#   threads, stress, patchable, test_hc_hazards
+#                     POSIX signals, setenv, fork/wait status macros
+#   test_hc_icf_linked  gold's --icf=all (an ELF linker)
+#   exceptions, test_hc_abi
+#                     their code under test uses MOCKITNOW_MOCKABLE, whose
+#                     weak definitions mingw-w64's ld leaves undefined (even
+#                     for a caller in the same file); the macro needs a PE
+#                     spelling first
+set(MOCKITNOW_CUT_TYPE STATIC)
+
 # The backend comparison suite (both backends); with instrument-functions it
 # is the only one.
-add_subdirectory(cyg)
+if(NOT WIN32)
+  add_subdirectory(cyg)
+endif()
 if(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
   return()
 endif()
@@ -103,6 +122,9 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4)
   list(APPEND MOCKITNOW_TESTS i386_conventions)
 endif()
 set(MOCKITNOW_SRCS_gtest_order test_gtest_order_b.cpp)
+if(WIN32)
+  list(REMOVE_ITEM MOCKITNOW_TESTS functions plugin nopie inlined threads exceptions)
+endif()
 
 # --- functions: another TU, a static library and a shared library ----------
 # Linked straight into the test executable, instrumented per source file.
@@ -120,6 +142,7 @@ set(MOCKITNOW_CUT_functions cut/functions_static.cpp cut/functions_callers.cpp)
 add_library(mockitnow_cut_functions_keep_inlining STATIC cut/functions_same_tu.cpp)
 target_include_directories(mockitnow_cut_functions_keep_inlining PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 mockitnow_test_instrument(mockitnow_cut_functions_keep_inlining KEEP_INLINING)
+if(NOT WIN32)
 # The code under test as a shared library: its hook calls go through its
 # PLT/GOT to __fentry__, which the executable must define and export.
 add_library(mockitnow_cut_shared SHARED cut/functions_shared.cpp
@@ -137,6 +160,7 @@ mockitnow_test_instrument(mockitnow_cut_plugin)
 set(MOCKITNOW_LIBS_plugin ${CMAKE_DL_LIBS})
 # The shared library again, from a non-PIE executable (see test_nopie.cpp).
 set(MOCKITNOW_LIBS_nopie mockitnow_cut_shared)
+endif()
 
 # A C library with an opaque handle (C callers and C++ callers).
 set(MOCKITNOW_CUT_opaque cut/opaque.c cut/opaque_c_callers.c cut/opaque_callers.cpp)
@@ -179,7 +203,7 @@ set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
 foreach(t IN LISTS MOCKITNOW_TESTS)
   set(_libs ${MOCKITNOW_TEST_LIBS})
   if(MOCKITNOW_CUT_${t})
-    add_library(mockitnow_cut_${t} STATIC ${MOCKITNOW_CUT_${t}})
+    add_library(mockitnow_cut_${t} ${MOCKITNOW_CUT_TYPE} ${MOCKITNOW_CUT_${t}})
     target_include_directories(mockitnow_cut_${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     set(_keep)
     if(MOCKITNOW_KEEP_INLINING_${t})
@@ -196,6 +220,7 @@ endforeach()
 # on every leg (test_hc_abi does the same for the ABI corpus, up to 20
 # parameters).
 target_compile_options(test_direct_api PRIVATE -Werror)
+if(NOT WIN32)
 # 1: MockItNow looks for inlined copies (it has libdw for this target).
 target_compile_definitions(test_inlined PRIVATE
   MOCKITNOW_TEST_HAS_LIBDW=$<BOOL:${MOCKITNOW_HAS_LIBDW}>)
@@ -215,6 +240,7 @@ target_include_directories(mockitnow_cut_patchable PUBLIC ${CMAKE_CURRENT_SOURCE
 mockitnow_instrument(mockitnow_cut_patchable PATCHABLE)
 mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
                     LIBS mockitnow_cut_patchable mockitnow_cut_plain)
+endif()
 
 # The fast redirect (Mocker::SetFastRedirect), also in every configuration,
 # over its own PATCHABLE code under test (callers in a TU of their own).
@@ -226,6 +252,7 @@ mockitnow_add_gtest(test_fast_redirect SOURCES test_fast_redirect.cpp LIBS mocki
 # REGISTER(Class::VirtualMethod) finds the vtable with dlsym: the
 # executable's symbols must be in its dynamic symbol table.
 set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)
+if(NOT WIN32)
 mockitnow_add_gtest(test_plugin_hidden SOURCES test_plugin_hidden.cpp
                     LIBS ${CMAKE_DL_LIBS})
 # A test about the hook's form (what -pg -mfentry calls, and how) checks
@@ -246,6 +273,7 @@ foreach(t test_plugin test_plugin_hidden)
   target_compile_definitions(${t} PRIVATE
     MOCKITNOW_PLUGIN_PATH="$<TARGET_FILE:mockitnow_cut_plugin>")
 endforeach()
+endif()
 
 # A libFuzzer target over matching, conversions and message
 # printing (tests/fuzz), run for a bounded 60 s on the ASan leg, where
@@ -307,7 +335,7 @@ add_subdirectory(reporters)
 # benchmarks run without an error (label `bench`). On the x86-64 Release legs
 # of the normal backend only: bench/run is an x86-64 -O2 build, and each
 # compiler is covered once.
-if(CMAKE_SIZEOF_VOID_P EQUAL 8 AND CMAKE_BUILD_TYPE STREQUAL "Release" AND
+if(NOT WIN32 AND CMAKE_SIZEOF_VOID_P EQUAL 8 AND CMAKE_BUILD_TYPE STREQUAL "Release" AND
    MOCKITNOW_BACKEND STREQUAL "fentry" AND NOT MOCKITNOW_PATCHABLE_TESTS AND
    NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME bench.builds_and_runs

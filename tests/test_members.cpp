@@ -175,6 +175,15 @@ TEST(MembersVirtual, RegisterByNameAndRegisterVirtualAreTheSameRegistration) {
 
 TEST(MembersVirtual, RegisterByNameOfAHiddenVtableIsAClearError) {
   MockItNow::Mocker mocker;
+#ifdef _WIN32
+  // A PE image's COFF symbol table has no hidden visibility: the vtable is
+  // found there, and registering by name simply works.
+  REGISTER(Hidden::Value).DefaultReturn(6);
+  RECORD {}
+  Hidden named;
+  REPLAY { EXPECT_EQ(MemberCallers::HiddenValue(named), 6); }
+  return;
+#endif
   std::string msg = UsageMessage([] { REGISTER(Hidden::Value); });
   EXPECT_TRUE(Contains(msg, "cannot register Hidden::Value")) << msg;
   EXPECT_TRUE(Contains(msg, "vtable of Hidden is not visible in the symbol tables")) << msg;
@@ -190,8 +199,14 @@ TEST(MembersVirtual, RegisterByNameOfAPureVirtualIsAClearError) {
   // Shape's vtable slot for Area() is __cxa_pure_virtual: not instrumented.
   MockItNow::Mocker mocker;
   std::string msg = UsageMessage([] { REGISTER(Shape::Area); });
+#ifdef _WIN32
+  // A static mingw-w64 link leaves the slot empty (__cxa_pure_virtual is weak).
+  EXPECT_TRUE(Contains(msg, "cannot register Shape::Area")) << msg;
+  EXPECT_TRUE(Contains(msg, "it is a pure virtual function")) << msg;
+#else
   EXPECT_TRUE(Contains(msg, "cannot mock Shape::Area() const")) << msg;
   EXPECT_TRUE(Contains(msg, "has no hook call")) << msg;
+#endif
 }
 
 // ---- overloads -----------------------------------------------------------------

@@ -32,7 +32,12 @@ TEST(Misuse, RegisteringALibcFunctionNamesItsLibrary) {
   MockItNow::Mocker mocker;
   std::string msg = UsageMessage([] { REGISTER(getenv); });
   EXPECT_TRUE(Contains(msg, "cannot mock getenv")) << msg;
+#ifdef _WIN32
+  EXPECT_TRUE(Contains(msg, "it is defined in msvcrt.dll") ||
+              Contains(msg, "it is defined in ucrtbase.dll")) << msg;
+#else
   EXPECT_TRUE(Contains(msg, "it is defined in libc.so.6")) << msg;
+#endif
   EXPECT_TRUE(Contains(msg, "a system library, which is not code under test")) << msg;
   EXPECT_TRUE(Contains(msg, "mock the function of your own code that calls it")) << msg;
 }

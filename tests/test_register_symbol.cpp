@@ -27,7 +27,11 @@ template <class F>
 std::string Refusal(F fn) {
   return Normalize(UsageMessage(fn), __FILE__);
 }
+#ifdef _WIN32
+const std::string kExe = "(test_register_symbol.exe)";
+#else
 const std::string kExe = "(test_register_symbol)";
+#endif
 // Where the code under test says where a symbol is.
 const std::string kA = "register_symbol_a.cpp " + kExe;
 const std::string kB = "register_symbol_b.cpp " + kExe;
@@ -90,8 +94,15 @@ TEST(RegisterSymbol, AStaticMemberOfAClassOnlyItsFileDefines) {
 
 TEST(RegisterSymbol, AGlobalSymbolsFileComesFromTheDebugInformation) {
   // Tokenizer::Count has external linkage: its symbol follows no STT_FILE.
+  // (A PE image's COFF table places global symbols after their file's
+  // .file record too: there the symbol table alone knows the file.)
   MockItNow::Mocker mocker;
-  if (MOCKITNOW_TEST_HAS_LIBDW) {
+#ifdef _WIN32
+  constexpr bool kFileKnown = true;
+#else
+  constexpr bool kFileKnown = MOCKITNOW_TEST_HAS_LIBDW;
+#endif
+  if (kFileKnown) {
     REGISTER_SYMBOL(int(const char*), "register_symbol_b.cpp:Tokenizer::Count")
         .DefaultReturn(3);
     EXPECT_EQ(SymB::Counted("a b"), 3);

@@ -3,6 +3,7 @@
 #include <cxxabi.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
@@ -178,8 +179,10 @@ std::string FirstDifference(const char* a, std::size_t na, const char* b, std::s
 
 std::string PrintPointer(const void* p) {
   if (!p) return "NULL";
+  // glibc's %p form on every C library (mingw's prints no 0x, zero-padded).
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%p", p);
+  std::snprintf(buf, sizeof buf, "0x%llx",
+                static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(p)));
   return buf;
 }
 

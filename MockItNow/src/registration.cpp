@@ -383,6 +383,12 @@ const void* ResolveVirtual(const std::type_info& cls, std::size_t offset,
   }
   const void* fn;
   std::memcpy(&fn, reinterpret_cast<const char*>(vtable) + offset, sizeof fn);
+  // A pure virtual's slot, where __cxa_pure_virtual is a weak symbol nothing
+  // defined (a static mingw-w64 link): there is no function to mock.
+  if (!fn)
+    *error = "it is a pure virtual function: its slot in the vtable of " +
+             Prettify(Demangle(cls.name())) + " is empty; register the override of a "
+             "derived class instead";
   return fn;
 }
 

@@ -65,16 +65,22 @@ bool NameMatches(const std::string& wanted, const std::string& candidate) {
          candidate.compare(candidate.size() - wanted.size() - 2, 2, "::") == 0;
 }
 
+// "a/b.cpp" matches ".../a/b.cpp" (a path suffix at a separator, '/' or
+// Windows' '\\'). A file known only by its base name (PE's .file records hold
+// no directory) matches any wanted path with that base name.
 bool FileMatches(const std::string& wanted, const std::string& path) {
   if (wanted.empty() || path.empty()) return false;
   if (path == wanted) return true;
+  const bool bare = path.find_first_of("/\\") == std::string::npos;
+  if (bare) return FileBase(wanted) == path;
   return path.size() > wanted.size() &&
          path.compare(path.size() - wanted.size(), wanted.size(), wanted) == 0 &&
-         path[path.size() - wanted.size() - 1] == '/';
+         (path[path.size() - wanted.size() - 1] == '/' ||
+          path[path.size() - wanted.size() - 1] == '\\');
 }
 
 std::string FileBase(const std::string& path) {
-  return path.substr(path.find_last_of('/') + 1);
+  return path.substr(path.find_last_of("/\\") + 1);
 }
 
 std::size_t EditDistance(const std::string& a, const std::string& b) {

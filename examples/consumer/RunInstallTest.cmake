@@ -122,13 +122,13 @@ run("build consumer" ${CMAKE_COMMAND} --build ${build} --parallel 2 ${config_arg
 
 if(MODE STREQUAL "c-only")
   # No C++ here, so no test to run: the C library's functions must call
-  # the hook (an undefined __fentry__ in its objects).
+  # the hook (an undefined __fentry__ in its objects; mingw gcc: _penter).
   file(GLOB_RECURSE lib LIST_DIRECTORIES false ${build}/libcparse.a)
   if(NOT lib)
     message(FATAL_ERROR "consumer test (c-only): no libcparse.a under ${build}")
   endif()
   execute_process(COMMAND ${NM} ${lib} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0 OR NOT symbols MATCHES "U __fentry__")
+  if(NOT rc EQUAL 0 OR NOT symbols MATCHES "U (__fentry__|_penter)")
     message(FATAL_ERROR "consumer test (c-only): ${lib} does not call __fentry__:\n${symbols}")
   endif()
   message(STATUS "consumer test (c-only): the C library is instrumented")

@@ -12,9 +12,12 @@ MOCKITNOW_CFLAGS := $(shell $(PKG_CONFIG) --cflags mockitnow)
 MOCKITNOW_LIBS := $(shell $(PKG_CONFIG) --libs mockitnow)
 
 CODE_UNDER_TEST := sensor.o heating.o
+# Windows compilers (mingw-w64) name the program test_heating.exe.
+EXE ?= $(if $(findstring mingw,$(shell $(CXX) -dumpmachine)),.exe,)
+PROGRAM := test_heating$(EXE)
 
-test_heating: test_heating.o $(CODE_UNDER_TEST)
-	$(CXX) $(LDFLAGS) -o $@ $^ $(MOCKITNOW_LIBS)
+$(PROGRAM): test_heating.o $(CODE_UNDER_TEST)
+	$(CXX) $(LDFLAGS) -o $@ $(filter %.o,$^) $(MOCKITNOW_LIBS)
 
 $(CODE_UNDER_TEST): %.o: %.cpp sensor.h
 	$(CXX) -std=c++17 $(CXXFLAGS) $(INSTRUMENT) -c $< -o $@
@@ -23,10 +26,10 @@ test_heating.o: test_heating.cpp sensor.h
 	$(CXX) -std=c++17 $(CXXFLAGS) $(MOCKITNOW_CFLAGS) -c $< -o $@
 
 # RUN: a wrapper for the test, e.g. RUN=qemu-i386 for a -m32 build.
-check: test_heating
-	$(RUN) ./test_heating
+check: $(PROGRAM)
+	$(RUN) ./$(PROGRAM)
 
 clean:
-	rm -f test_heating *.o
+	rm -f test_heating test_heating.exe *.o
 
 .PHONY: check clean

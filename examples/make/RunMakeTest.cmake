@@ -54,7 +54,7 @@ if(NOT out MATCHES "test_heating: passed")
 endif()
 # The code under test really got the hook, and the test did not.
 execute_process(COMMAND nm ${WORK_DIR}/src/sensor.o OUTPUT_VARIABLE symbols)
-if(NOT symbols MATCHES "U __fentry__")
-  message(FATAL_ERROR "make + pkg-config test: sensor.o does not call __fentry__")
+if(NOT symbols MATCHES "U (__fentry__|_penter)")  # _penter: mingw gcc
+  message(FATAL_ERROR "make + pkg-config test: sensor.o does not call the hook")
 endif()
 message(STATUS "make + pkg-config test: built with make and pkg-config and passed")

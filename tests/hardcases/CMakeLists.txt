@@ -50,12 +50,15 @@ mockitnow_test_instrument(hc_cut_fpenv)
 mockitnow_add_gtest(test_hc_fpenv SOURCES test_fpenv.cpp LIBS hc_cut_fpenv LABELS hardcases)
 
 # ---- 4.3 ABI corpus ------------------------------------------------------------
+# (Not on Windows yet: MOCKITNOW_MOCKABLE, see tests/CMakeLists.txt.)
+if(NOT WIN32)
 add_library(hc_cut_abi STATIC cut/abi.cpp cut/abi_tail.cpp cut/abi_tail2.cpp)
 target_link_libraries(hc_cut_abi PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
 target_include_directories(hc_cut_abi PUBLIC ${_hc_dir} ${_hc_dir}/..)
 mockitnow_test_instrument(hc_cut_abi)
 mockitnow_add_gtest(test_hc_abi
   SOURCES test_abi.cpp test_abi_aggregates.cpp test_abi_memory.cpp test_abi_misc.cpp test_abi_calls.cpp LIBS hc_cut_abi LABELS hardcases)
+endif()
 
 # Variadic functions are refused at compile time, with a message saying so.
 add_test(NAME hardcases.variadic_refused_at_compile_time
@@ -66,6 +69,9 @@ set_tests_properties(hardcases.variadic_refused_at_compile_time PROPERTIES
   PASS_REGULAR_EXPRESSION "MockItNow: a variadic function \\(one declared with \\.\\.\\.\\) cannot be mocked")
 
 # ---- 4.4 optimiser hazards -----------------------------------------------------
+# (Not on Windows yet: the hazard suite reads exit statuses with POSIX's
+# wait macros, and the linker ICF case needs gold. See tests/CMakeLists.txt.)
+if(NOT WIN32)
 # Always -O2 (also on the debug legs): the hazards are the optimiser's.
 add_library(hc_cut_hazards STATIC cut/hz_same_tu.cpp cut/hz_callers.cpp cut/hz_icf.cpp
                                   cut/hz_icf_on.cpp cut/hz_clones_on.cpp)
@@ -111,6 +117,7 @@ endif()
 mockitnow_add_gtest(test_hc_icf_linked SOURCES test_icf_linked.cpp LIBS hc_cut_icf_link
   LABELS hardcases)
 target_link_options(test_hc_icf_linked PRIVATE -fuse-ld=gold -Wl,--icf=all)
+endif()
 
 # ---- 4.5 exceptions --------------------------------------------------------------
 add_library(hc_cut_exc STATIC cut/exc_levels.cpp cut/exc_leaf.cpp)
@@ -119,9 +126,11 @@ mockitnow_test_instrument(hc_cut_exc)
 set_source_files_properties(cut/exc_levels.cpp cut/exc_leaf.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 mockitnow_add_gtest(test_hc_exceptions SOURCES test_exceptions.cpp LIBS hc_cut_exc
   LABELS hardcases)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # va_list is __va_list_tag[1]; gcc warns about its attributes in templates.
-  target_compile_options(test_hc_abi PRIVATE -Wno-attributes -Wno-ignored-attributes)
+if(TARGET test_hc_abi)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # va_list is __va_list_tag[1]; gcc warns about its attributes in templates.
+    target_compile_options(test_hc_abi PRIVATE -Wno-attributes -Wno-ignored-attributes)
+  endif()
+  # No warning from MockItNow's headers for any signature of the ABI corpus.
+  target_compile_options(test_hc_abi PRIVATE -Werror)
 endif()
-# No warning from MockItNow's headers for any signature of the ABI corpus.
-target_compile_options(test_hc_abi PRIVATE -Werror)

@@ -10,6 +10,27 @@
 # (tools/install-deps installs catch2 and doctest-dev).
 find_path(MOCKITNOW_CATCH2_INCLUDE catch2/catch.hpp)
 find_path(MOCKITNOW_DOCTEST_INCLUDE doctest/doctest.h)
+# A mingw build finds the host's copies (header-only, target-neutral), but
+# must not put the host's /usr/include on its include path (glibc's headers
+# would shadow the target's): each framework's folder alone is linked into
+# a directory of the build tree.
+if(WIN32 AND CMAKE_CROSSCOMPILING)
+  foreach(_pair "CATCH2|catch2/catch.hpp" "DOCTEST|doctest/doctest.h")
+    string(REPLACE "|" ";" _pair "${_pair}")
+    list(GET _pair 0 _fw)
+    list(GET _pair 1 _hdr)
+    if(NOT MOCKITNOW_${_fw}_INCLUDE)
+      find_path(_host_${_fw} ${_hdr} NO_CMAKE_FIND_ROOT_PATH)
+      if(_host_${_fw})
+        get_filename_component(_sub ${_hdr} DIRECTORY)
+        file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/host-${_sub})
+        file(CREATE_LINK ${_host_${_fw}}/${_sub} ${CMAKE_CURRENT_BINARY_DIR}/host-${_sub}/${_sub}
+             SYMBOLIC)
+        set(MOCKITNOW_${_fw}_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/host-${_sub})
+      endif()
+    endif()
+  endforeach()
+endif()
 foreach(_fw CATCH2 DOCTEST)
   if(NOT MOCKITNOW_${_fw}_INCLUDE)
     if(_fw STREQUAL "CATCH2")

@@ -28,6 +28,10 @@ string(REGEX REPLACE "[^ \n\t(]*/tests/reporters/" "tests/reporters/" out "${out
 # What differs from run to run and from compiler to compiler: addresses, and
 # the first bytes of an uninstrumented function.
 string(REGEX REPLACE "0x[0-9a-f]+" "0xADDRESS" out "${out}")
+# The once-per-process note of a platform without a debug-information reader
+# (Windows images) is the platform's, not the reporter's: not in the golden.
+string(REGEX REPLACE "[^\n]*MockItNow note: inlined copies[^\n]*\n" "" out "${out}")
+string(REPLACE ".exe is a Catch" " is a Catch" out "${out}")  # Catch2 names the program
 string(REGEX REPLACE "first bytes: [0-9a-f ]+\\)" "first bytes: BYTES)" out "${out}")
 # Separator lines as wide as the console width a suite chose: 20 characters.
 foreach(c "~" "-" "." "=")

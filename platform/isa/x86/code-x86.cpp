@@ -1,6 +1,7 @@
 // Reading x86 machine code for both backends' entry decoders (code-x86.h).
 #include "platform/isa/x86/code-x86.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 
@@ -26,8 +27,10 @@ std::int32_t Rel32(const Byte* p) {
 }
 
 std::string Hex(const void* p) {
+  // glibc's %p form on every C library (mingw's prints no 0x, zero-padded).
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%p", p);
+  std::snprintf(buf, sizeof buf, "0x%llx",
+                static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(p)));
   return buf;
 }
 

@@ -1,0 +1,184 @@
+/* The Windows x64 hook thunk: `_penter`, the name MSVC's /Gh calls and
+ * mingw-w64 gcc's `-pg -mfentry -mfentry-name=_penter` emits as the first
+ * instruction of every instrumented function, before its prologue. clang has
+ * no -mfentry-name and calls `__fentry__`: the same code answers to both.
+ *
+ * At entry nothing of the instrumented function has run, so every argument is
+ * where its caller put it: rcx rdx r8 r9, xmm0-3 (xmm0-5, and the upper ymm
+ * or zmm halves, for __vectorcall), r10 = static chain (gcc's nested
+ * functions), rax (no argument, but kept like every other register), the
+ * caller's 32-byte shadow space and stack arguments above the two return
+ * addresses. The slow path saves them all, asks the dispatcher, restores them
+ * bit for bit and either returns into the body or jumps to the typed mock
+ * with the caller's frame.
+ *
+ * Stack at entry:   0(%rsp) = return address into the body ("site")
+ *                   8(%rsp) = return address into the caller
+ * The caller called the function with rsp 16-byte aligned, the function's
+ * first instruction called us: rsp is 16-byte aligned here, so the frame is a
+ * fixed size (no realignment, which SEH unwind codes cannot describe) and the
+ * vector saves use unaligned moves.
+ *
+ * Frame of the slow paths (FRAME bytes below the site), offsets from rsp:
+ *     0..31   shadow space for the dispatcher (the Microsoft x64 rule)
+ *    32..79   rcx rdx r8 r9 r10 rax
+ *    80       the dispatcher's answer
+ *    96..479  vector registers 0-5, one 64-byte slot each
+ * Every push and allocation carries its .seh_* unwind directive: without
+ * them an exception passing through (or a stack walk) cannot unwind the
+ * thunk and the process dies.
+ */
+#define FRAME 480
+#define VEC 96
+
+/* VEC_STORE op, w / VEC_LOAD op, w: vector argument registers 0-5 of width
+ * w (x, y or z) into / out of their 64-byte slots, with the unaligned move
+ * op. Six, not four: __vectorcall passes vectors in xmm0-5 / ymm0-5. */
+        .macro  VEC_STORE op, w
+        .irp    n, 0, 1, 2, 3, 4, 5          /* the six vector argument regs  */
+        \op     %\w\()mm\n, VEC+\n*64(%rsp) /* register n into slot n        */
+        .endr
+        .endm
+
+        .macro  VEC_LOAD op, w
+        .irp    n, 0, 1, 2, 3, 4, 5          /* the six vector argument regs  */
+        \op     VEC+\n*64(%rsp), %\w\()mm\n /* slot n back into register n   */
+        .endr
+        .endm
+
+/* ENTER_AND_SAVE: with rsp 16-byte aligned, allocate the frame with its
+ * unwind code and store every argument register into it. */
+        .macro  ENTER_AND_SAVE
+        subq    $FRAME, %rsp                 /* the frame; rsp stays 16-aligned */
+        .seh_stackalloc FRAME
+        .seh_endprologue
+        movq    %rcx, 32(%rsp)               /* 1st integer argument (this)   */
+        movq    %rdx, 40(%rsp)               /* 2nd (the sret slot's neighbour) */
+        movq    %r8, 48(%rsp)                /* 3rd integer argument          */
+        movq    %r9, 56(%rsp)                /* 4th integer argument          */
+        movq    %r10, 64(%rsp)               /* static chain (nested funcs)   */
+        movq    %rax, 72(%rsp)               /* not an argument: kept anyway  */
+        cmpb    $1, mockitnow_vector_mode(%rip) /* which vector width?        */
+        ja      .Lsave_zmm\@                 /* 2: AVX-512                    */
+        je      .Lsave_ymm\@                 /* 1: AVX                        */
+        VEC_STORE movups, x                  /* 0: SSE only, xmm0..xmm5       */
+        jmp     .Lsaved\@                    /* saved: skip the wider widths  */
+.Lsave_ymm\@:
+        VEC_STORE vmovups, y                 /* full 256-bit argument regs    */
+        jmp     .Lsaved\@                    /* saved: skip the wider widths  */
+.Lsave_zmm\@:
+        VEC_STORE vmovups, z                 /* full 512-bit argument regs    */
+.Lsaved\@:
+        .endm
+
+/* RESTORE_AND_LEAVE: every saved register back, bit for bit, the answer in
+ * r11 (volatile and never an argument), the frame freed: rsp is back at the
+ * entry state. */
+        .macro  RESTORE_AND_LEAVE
+        cmpb    $1, mockitnow_vector_mode(%rip) /* restore the same width     */
+        ja      .Lload_zmm\@
+        je      .Lload_ymm\@
+        VEC_LOAD movups, x                   /* SSE: xmm0..xmm5 back          */
+        jmp     .Lgprs\@                     /* loaded: skip the wider widths */
+.Lload_ymm\@:
+        VEC_LOAD vmovups, y                  /* AVX: ymm0..ymm5 back          */
+        jmp     .Lgprs\@                     /* loaded: skip the wider widths */
+.Lload_zmm\@:
+        VEC_LOAD vmovups, z                  /* AVX-512: zmm0..zmm5 back      */
+.Lgprs\@:
+        movq    32(%rsp), %rcx               /* integer arguments back        */
+        movq    40(%rsp), %rdx
+        movq    48(%rsp), %r8
+        movq    56(%rsp), %r9
+        movq    64(%rsp), %r10               /* static chain back             */
+        movq    72(%rsp), %rax
+        movq    80(%rsp), %r11               /* the answer                    */
+        addq    $FRAME, %rsp                 /* free the frame                */
+        .endm
+
+        .text
+/* The fast path: a leaf with no frame, so it needs no unwind information
+ * (the unwinder takes the return address at 0(%rsp), which is right here). */
+        .globl  _penter
+        .globl  __fentry__
+        .def    _penter; .scl 2; .type 32; .endef
+        .def    __fentry__; .scl 2; .type 32; .endef
+        .p2align 4
+_penter:
+__fentry__:
+        cmpb    $0, mockitnow_active(%rip)   /* anything registered at all?   */
+        jne     .Lfilter                     /* yes: is this site a candidate?*/
+        ret                                  /* no: straight into the body    */
+.Lfilter:
+        /* mockitnow_site_filter[site & 0xffff] is non-zero for the low 16
+         * bits of every registered site: most unregistered functions leave
+         * here. r11 is free (volatile, no argument); rax is borrowed for the
+         * table base and put back before anything else looks at it. */
+        pushq   %rax
+        movzwl  8(%rsp), %r11d               /* low 16 bits of the site       */
+        leaq    mockitnow_site_filter(%rip), %rax
+        cmpb    $0, (%rax,%r11)              /* a registered site may be here?*/
+        popq    %rax                         /* (pop leaves the flags alone)  */
+        jne     mockitnow_penter_slow        /* maybe: ask the dispatcher     */
+        ret                                  /* no: straight into the body    */
+
+/* The slow path, a function of its own so that its prologue is the first
+ * thing in it (what SEH unwind codes describe); reached by a jump, with the
+ * site on top of the stack as if the instrumented function had called it. */
+        .def    mockitnow_penter_slow; .scl 3; .type 32; .endef
+        .p2align 4
+mockitnow_penter_slow:
+        .seh_proc mockitnow_penter_slow
+        ENTER_AND_SAVE
+        movq    FRAME(%rsp), %rcx            /* the argument: the site        */
+        call    mockitnow_dispatch           /* C++: null or a target address */
+        movq    %rax, 80(%rsp)               /* keep the answer               */
+        RESTORE_AND_LEAVE
+        testq   %r11, %r11                   /* redirect?                     */
+        jnz     .Lredirect
+        ret                                  /* continue into the real body   */
+.Lredirect:
+        addq    $8, %rsp                     /* drop the site: rsp as at entry*/
+        jmp     *%r11                        /* tail-jump to the typed mock   */
+        .seh_endproc
+
+/* The fast redirect (Mocker::SetFastRedirect, PATCHABLE pads only): while a
+ * registration opted in, its pad holds `jmp mockitnow_fast_stubs + 16*k`
+ * instead of the hook call. Nothing is pushed: 0(%rsp) is the return address
+ * into the caller, so the caller's `call` is matched by the mock's `ret`.
+ * Stub k loads k into r11d (free at a function's entry) and jumps to the
+ * common entry; the stubs are pre-assembled, no code is made at run time. */
+#define MOCKITNOW_FAST_STUBS 256
+
+        .globl  mockitnow_fast_stubs
+        .def    mockitnow_fast_stubs; .scl 2; .type 32; .endef
+        .p2align 4
+mockitnow_fast_stubs:                        /* leaves without a frame        */
+        .set    stub_index, 0
+        .rept   MOCKITNOW_FAST_STUBS
+        .p2align 4                           /* stub k at 16*k                */
+        movl    $stub_index, %r11d           /* k: which slot (6 bytes)       */
+        jmp     mockitnow_fast_entry         /* the common fast path (5)      */
+        .set    stub_index, stub_index + 1
+        .endr
+
+/* The common fast path: saves like the slow path, asks
+ * mockitnow_fast_dispatch(k) where to go (the mock's trampoline or the real
+ * body just after the pad), restores and jumps there with the caller's
+ * return address on top of the stack, untouched. The entry state is a
+ * function's (rsp 8 mod 16), so the frame is 8 bytes larger to keep the
+ * dispatcher's call aligned. */
+        .def    mockitnow_fast_entry; .scl 3; .type 32; .endef
+        .p2align 4
+mockitnow_fast_entry:
+        .seh_proc mockitnow_fast_entry
+        subq    $8, %rsp                     /* realign: rsp 16-aligned again */
+        .seh_stackalloc 8
+        ENTER_AND_SAVE
+        movl    %r11d, %ecx                  /* the argument: the slot index  */
+        call    mockitnow_fast_dispatch      /* C++: the address to go to     */
+        movq    %rax, 80(%rsp)               /* keep the answer               */
+        RESTORE_AND_LEAVE
+        addq    $8, %rsp                     /* rsp -> return into the caller */
+        jmp     *%r11                        /* mock or body; ret -> caller   */
+        .seh_endproc

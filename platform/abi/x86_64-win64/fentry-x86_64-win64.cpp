@@ -1,0 +1,32 @@
+// Windows x64 port: picks the vector width the thunk saves, and says which
+// signatures the Microsoft x64 convention lets it mock.
+//
+// The width is chosen once from CPUID and XGETBV, as on System V: saving
+// only xmm would lose the upper halves of __m256 arguments (__vectorcall)
+// when the dispatcher runs vzeroupper; saving zmm without AVX-512 faults.
+#include <string>
+
+#include "MockItNow/internal/core.h"
+#include "MockItNow/internal/platform.h"
+#include "platform/isa/x86/cpu-x86.h"
+
+extern "C" {
+unsigned char mockitnow_vector_mode = 0;
+}
+
+namespace MockItNow {
+namespace internal {
+
+void PlatformInit() {
+  const X86VectorState cpu = ProbeX86VectorState();
+  if (cpu.avx) mockitnow_vector_mode = 1;     // ymm0-5
+  if (cpu.avx512) mockitnow_vector_mode = 2;  // zmm0-5
+}
+
+// The thunk sees rcx rdx r8 r9, xmm0-5 in full and the stack: every
+// argument of every convention mingw and clang emit for Win64 (the hidden
+// result pointer in rcx, `this` in rcx or, with a hidden result, in rdx).
+std::string RefuseSignature(const SignatureInfo&) { return {}; }
+
+}  // namespace internal
+}  // namespace MockItNow
