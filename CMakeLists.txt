@@ -96,6 +96,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfig.cmake
 #   cmake -S . -B build --toolchain <prefix>/lib/cmake/MockItNow/toolchains/i386-linux.cmake
 install(FILES cmake/toolchains/i386-linux.cmake
               cmake/toolchains/win64-mingw-gcc.cmake
+              cmake/toolchains/win64-mingw-clang.cmake
               cmake/toolchains/mingw-common.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow/toolchains)
 install(PROGRAMS tools/wine-run

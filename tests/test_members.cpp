@@ -199,8 +199,9 @@ TEST(MembersVirtual, RegisterByNameOfAPureVirtualIsAClearError) {
   // Shape's vtable slot for Area() is __cxa_pure_virtual: not instrumented.
   MockItNow::Mocker mocker;
   std::string msg = UsageMessage([] { REGISTER(Shape::Area); });
-#ifdef _WIN32
-  // A static mingw-w64 link leaves the slot empty (__cxa_pure_virtual is weak).
+#if defined(_WIN32) && !defined(__clang__)
+  // A static mingw-w64 gcc link leaves the slot empty (__cxa_pure_virtual
+  // is weak there); with clang it is libstdc++'s, as on Linux.
   EXPECT_TRUE(Contains(msg, "cannot register Shape::Area")) << msg;
   EXPECT_TRUE(Contains(msg, "it is a pure virtual function")) << msg;
 #else

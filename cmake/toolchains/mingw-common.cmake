@@ -8,7 +8,7 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 # BOTH: a consumer names the MockItNow install (a host path) in CMAKE_PREFIX_PATH.
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 foreach(_kind EXE SHARED MODULE)
-  set(CMAKE_${_kind}_LINKER_FLAGS_INIT "-static")
+  string(APPEND CMAKE_${_kind}_LINKER_FLAGS_INIT " -static")
 endforeach()
 set(MOCKITNOW_GTEST_FROM_SOURCE ON CACHE BOOL "GoogleTest built from source for this target")
 
