@@ -52,7 +52,6 @@ target_compile_definitions(test_register_symbol PRIVATE
 #                     weak definitions mingw-w64's ld leaves undefined (even
 #                     for a caller in the same file); the macro needs a PE
 #                     spelling first
-set(MOCKITNOW_CUT_TYPE STATIC)
 
 # The backend comparison suite (both backends); with instrument-functions it
 # is the only one.
@@ -203,7 +202,7 @@ set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
 foreach(t IN LISTS MOCKITNOW_TESTS)
   set(_libs ${MOCKITNOW_TEST_LIBS})
   if(MOCKITNOW_CUT_${t})
-    add_library(mockitnow_cut_${t} ${MOCKITNOW_CUT_TYPE} ${MOCKITNOW_CUT_${t}})
+    add_library(mockitnow_cut_${t} STATIC ${MOCKITNOW_CUT_${t}})
     target_include_directories(mockitnow_cut_${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     set(_keep)
     if(MOCKITNOW_KEEP_INLINING_${t})

@@ -8,8 +8,8 @@
 // local (C_STAT) symbols and the `.file` records that name each translation
 // unit: the same facts ELF's .symtab gives. The loader does not map it, so
 // each module's file is read once. Names are Itanium-mangled (mingw gcc and
-// clang), so the demangler serves as on Linux; the i386 ABI prefixes every
-// symbol with one underscore, which is taken off here.
+// clang), so the demangler serves as on Linux. (x86-64 only: the i386 ABI's
+// leading underscore on every symbol is for the Win32 port to take off.)
 #include <windows.h>
 #include <tlhelp32.h>
 
@@ -45,7 +45,6 @@ struct ObjectSymbols {
 };
 
 constexpr std::size_t kSymbolSize = 18;  // sizeof(IMAGE_SYMBOL), unpadded
-constexpr bool k32 = sizeof(void*) == 4;
 
 template <typename T>
 bool ReadAt(const std::vector<char>& f, std::size_t at, T* out) {
@@ -117,7 +116,6 @@ void ReadSymbols(const std::string& path, std::uintptr_t base, ObjectSymbols* ou
       const IMAGE_SECTION_HEADER& s = sec[static_cast<std::size_t>(section - 1)];
       Sym sym;
       sym.name = SymbolName(f, at, strtab);
-      if (k32 && !sym.name.empty() && sym.name[0] == '_') sym.name.erase(0, 1);
       sym.address = base + s.VirtualAddress + value;
       sym.local = storage == IMAGE_SYM_CLASS_STATIC;
       sym.code = (s.Characteristics & IMAGE_SCN_MEM_EXECUTE) && (type >> 4) == 2;  // function
