@@ -74,8 +74,20 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4)
 endif()
 set_target_properties(MockItNow PROPERTIES EXPORT_NAME MockItNow)
 
+# MockItNow::Hook: linked into every instrumented shared library (DLL) instead
+# of MockItNow itself; mockitnow_instrument() adds it to SHARED and MODULE
+# targets. On Windows it is a stub that finds the test executable's thunk
+# when the DLL loads; on Linux it is empty (the dynamic linker does that).
+if(MOCKITNOW_HOOK_SOURCES)
+  add_library(MockItNow_hook STATIC ${MOCKITNOW_HOOK_SOURCES})
+else()
+  add_library(MockItNow_hook INTERFACE)
+endif()
+add_library(MockItNow::Hook ALIAS MockItNow_hook)
+set_target_properties(MockItNow_hook PROPERTIES EXPORT_NAME Hook)
+
 include(CMakePackageConfigHelpers)
-install(TARGETS MockItNow EXPORT MockItNowTargets
+install(TARGETS MockItNow MockItNow_hook EXPORT MockItNowTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY MockItNow/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/MockItNow
         FILES_MATCHING PATTERN "*.h" PATTERN "src" EXCLUDE)

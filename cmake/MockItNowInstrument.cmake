@@ -170,9 +170,21 @@ function(mockitnow_instrument target)
       "LINKER:-T,${CMAKE_CURRENT_FUNCTION_LIST_DIR}/MockItNowNoPatchableRecords.ld")
   endif()
   if(_type STREQUAL "SHARED_LIBRARY" OR _type STREQUAL "MODULE_LIBRARY")
-    # Bind the library's PLT at load time: clang's hook call goes through
-    # __fentry__@plt, and registration must see where that slot leads.
-    target_link_options(${target} PRIVATE "LINKER:-z,now")
+    if(WIN32)
+      # A DLL's hook calls are bound when it is linked: it carries
+      # MockItNow::Hook, a stub that jumps to the executable's thunk (found
+      # when the DLL loads). Never MockItNow itself: a second dispatcher.
+      if(NOT TARGET MockItNow::Hook)
+        message(FATAL_ERROR "mockitnow_instrument(${target}): a DLL under test links "
+                            "MockItNow::Hook; find_package(MockItNow) or "
+                            "add_subdirectory() MockItNow first")
+      endif()
+      target_link_libraries(${target} PRIVATE MockItNow::Hook)
+    else()
+      # Bind the library's PLT at load time: clang's hook call goes through
+      # __fentry__@plt, and registration must see where that slot leads.
+      target_link_options(${target} PRIVATE "LINKER:-z,now")
+    endif()
   endif()
   set_property(TARGET ${target} PROPERTY INTERPROCEDURAL_OPTIMIZATION OFF)
   set_property(TARGET ${target} APPEND PROPERTY MOCKITNOW_INSTRUMENTED ON)

@@ -70,6 +70,16 @@ file(GLOB MOCKITNOW_PLATFORM_SOURCES CONFIGURE_DEPENDS
 list(APPEND MOCKITNOW_PLATFORM_SOURCES
   ${_mockitnow_platform}/objfmt/${MOCKITNOW_OBJFMT}/symbols-${MOCKITNOW_OBJFMT}.cpp
   ${_mockitnow_platform}/os/${MOCKITNOW_OS}/memory-${MOCKITNOW_OS}.cpp)
+# MockItNow::Hook: what an instrumented shared library links where its hook
+# calls cannot be bound to the executable's thunk at run time (PE: a DLL's
+# calls are bound when it is linked). ELF needs none (the dynamic linker
+# binds the library's __fentry__ to the executable's), so the list is empty.
+file(GLOB MOCKITNOW_HOOK_SOURCES CONFIGURE_DEPENDS
+  ${_mockitnow_platform}/abi/${MOCKITNOW_ABI}/hook-*.S
+  ${_mockitnow_platform}/os/${MOCKITNOW_OS}/hook-${MOCKITNOW_OS}.cpp)
+if(NOT MOCKITNOW_BACKEND STREQUAL "fentry")
+  set(MOCKITNOW_HOOK_SOURCES)
+endif()
 # Holding the other threads while a patchable pad of several NOPs is
 # rewritten: fentry only (the instrument-functions backend patches nothing).
 if(MOCKITNOW_BACKEND STREQUAL "fentry")

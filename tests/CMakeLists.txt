@@ -248,6 +248,25 @@ target_include_directories(mockitnow_cut_fast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 mockitnow_instrument(mockitnow_cut_fast PATCHABLE)
 mockitnow_add_gtest(test_fast_redirect SOURCES test_fast_redirect.cpp LIBS mockitnow_cut_fast)
 
+if(WIN32)
+# Code under test in DLLs (Windows' counterpart of the shared-library suites
+# above): one on the link line, one PATCHABLE, one only LoadLibrary()ed.
+# mockitnow_instrument() links MockItNow::Hook into each.
+add_library(mockitnow_cut_dll SHARED cut/dll.cpp cut/dll_callers.cpp)
+target_include_directories(mockitnow_cut_dll PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_test_instrument(mockitnow_cut_dll)
+add_library(mockitnow_cut_dll_patchable SHARED cut/dll_patchable.cpp cut/dll_patchable_callers.cpp)
+target_include_directories(mockitnow_cut_dll_patchable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mockitnow_instrument(mockitnow_cut_dll_patchable PATCHABLE)
+add_library(mockitnow_cut_dll_plugin MODULE cut/dll_plugin.cpp cut/dll_plugin_callers.cpp)
+mockitnow_test_instrument(mockitnow_cut_dll_plugin)
+mockitnow_add_gtest(test_dll SOURCES test_dll.cpp
+  LIBS mockitnow_cut_dll mockitnow_cut_dll_patchable)
+add_dependencies(test_dll mockitnow_cut_dll_plugin)
+target_compile_definitions(test_dll PRIVATE
+  MOCKITNOW_DLL_PLUGIN_PATH="$<TARGET_FILE_NAME:mockitnow_cut_dll_plugin>")
+endif()
+
 # REGISTER(Class::VirtualMethod) finds the vtable with dlsym: the
 # executable's symbols must be in its dynamic symbol table.
 set_target_properties(test_members PROPERTIES ENABLE_EXPORTS ON)

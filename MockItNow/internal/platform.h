@@ -73,6 +73,9 @@ struct EntryInfo {
   // PLT stub; instrument-functions only), registered as a second key.
   const unsigned char* alias = nullptr;
   std::string error;                     // non-empty: cannot be mocked, and why
+  // With `error`: the entry has a hook call, but it leads elsewhere (so the
+  // function's module was built with the hook; ForeignHookReason says why).
+  bool foreign_hook = false;
 };
 
 // Implemented by platform/backend/<backend> (its *-<isa>.cpp): decode the prologue at `fn`.
@@ -222,6 +225,12 @@ const void* LookupGlobalSymbol(const char* name);
 // Implemented by platform/objfmt/<format>: the base an i386 PIC PLT stub's
 // `jmp *disp32(%ebx)` is relative to (ELF: the module's DT_PLTGOT), or 0.
 std::uintptr_t ModulePltGot(const void* p);
+// Implemented by platform/objfmt/<format>: why a function's hook call leads
+// to `target` and not to MockItNow's thunk at `hook`, and what to do about
+// it. `unbound`: the call goes through a jump slot that is not bound yet
+// (ELF: a lazily bound PLT entry; PE: MockItNow::Hook's stub in a DLL that
+// found no executable's thunk).
+std::string ForeignHookReason(const void* target, const void* hook, bool unbound);
 
 // Implemented by platform/os/<os>: code pages, for patching pads.
 std::uintptr_t PageSize();

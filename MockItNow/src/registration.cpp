@@ -272,7 +272,9 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
                              Loc({file, line}) + "): ";
   EntryInfo info = DecodeEntry(fn);
   if (!info.site)
-    throw UsageError(cannot + info.error + ForeignModuleHint(info.entry ? info.entry : fn));
+    throw UsageError(cannot + info.error +
+                     (info.foreign_hook ? std::string()
+                                        : ForeignModuleHint(info.entry ? info.entry : fn)));
   std::string refused = RefuseSignature(sig);
   if (!refused.empty()) throw UsageError(cannot + refused);
   if (Registration* existing = Lookup(info.site))

@@ -7,8 +7,16 @@ set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 # BOTH: a consumer names the MockItNow install (a host path) in CMAKE_PREFIX_PATH.
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
+# The C and C++ runtimes are linked in statically, so wine needs no mingw
+# DLLs next to the executables.
 foreach(_kind EXE SHARED MODULE)
   string(APPEND CMAKE_${_kind}_LINKER_FLAGS_INIT " -static")
+endforeach()
+# A DLL that names no exports of its own exports every global it holds, the
+# static runtime's too (_Unwind_Resume, pthread_mutex_lock...), and an
+# executable linking its import library then finds them twice.
+foreach(_kind SHARED MODULE)
+  string(APPEND CMAKE_${_kind}_LINKER_FLAGS_INIT " -Wl,--exclude-libs,ALL")
 endforeach()
 set(MOCKITNOW_GTEST_FROM_SOURCE ON CACHE BOOL "GoogleTest built from source for this target")
 

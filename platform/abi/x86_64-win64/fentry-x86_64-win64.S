@@ -182,3 +182,10 @@ mockitnow_fast_entry:
         addq    $8, %rsp                     /* rsp -> return into the caller */
         jmp     *%r11                        /* mock or body; ret -> caller   */
         .seh_endproc
+
+/* A DLL's hook calls are bound when the DLL is linked, to the `_penter` of
+ * MockItNow::Hook (hook-x86_64-win64.S), which finds this thunk by name in
+ * the executable's export table when the DLL loads. The linker directive
+ * exports it from whatever image links this object (the test executable). */
+        .section .drectve
+        .ascii  " -export:_penter"

@@ -51,7 +51,9 @@ const Byte* SkipEndbr(const Byte* p) {
 }
 
 // A lazily bound PLT entry (no -z now) whose GOT slot still points back into
-// the stub, at its "push; jmp resolver" tail: its destination is not known yet.
+// the stub, at its "push; jmp resolver" tail: its destination is not known
+// yet. (MockItNow::Hook's stub on Windows looks the same while it is unbound:
+// its slot points at the `ret` right after the jump.)
 bool IsUnboundPlt(const Byte* p) {
   const Byte* q = SkipEndbr(p);
   if (q[0] == 0xf2) ++q;  // bnd
@@ -109,17 +111,7 @@ std::string NotOurHook(const Byte* target, x86::SafeReader& mem) {
   target = x86::FollowPlt(target, mem);
   const Byte* hook = x86::FollowPlt(reinterpret_cast<const Byte*>(&__fentry__), mem);
   if (target == hook) return std::string();
-  if (unbound)
-    return "its hook call goes through a PLT entry that is not bound yet "
-           "(lazy binding), so where it leads is unknown: link the shared "
-           "library with -z now (mockitnow_instrument() does for SHARED and "
-           "MODULE targets)";
-  return "its entry calls " + Hex(target) +
-         ", not MockItNow's __fentry__ at " + Hex(hook) +
-         "; another __fentry__ (glibc's profiling hook?) won symbol "
-         "resolution: link MockItNow::MockItNow into the executable and "
-         "export its symbols (ENABLE_EXPORTS / -rdynamic) when the code "
-         "under test is a shared library";
+  return ForeignHookReason(target, hook, unbound);
 }
 
 }  // namespace
@@ -154,6 +146,7 @@ EntryInfo DecodeEntry(const void* fn) {
   }
   info.error = NotOurHook(target, mem);
   if (info.error.empty()) info.site = site;
+  else info.foreign_hook = true;
   return info;
 }
 

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "MockItNow/internal/platform.h"
+#include "MockItNow/internal/printer.h"
 
 namespace MockItNow {
 namespace internal {
@@ -278,6 +279,20 @@ std::uintptr_t ModulePltGot(const void* p) {
 }
 
 const void* LookupGlobalSymbol(const char* name) { return dlsym(RTLD_DEFAULT, name); }
+
+std::string ForeignHookReason(const void* target, const void* hook, bool unbound) {
+  if (unbound)
+    return "its hook call goes through a PLT entry that is not bound yet "
+           "(lazy binding), so where it leads is unknown: link the shared "
+           "library with -z now (mockitnow_instrument() does for SHARED and "
+           "MODULE targets)";
+  return "its entry calls " + PrintPointer(target) + ", not MockItNow's __fentry__ at " +
+         PrintPointer(hook) +
+         "; another __fentry__ (glibc's profiling hook?) won symbol "
+         "resolution: link MockItNow::MockItNow into the executable and "
+         "export its symbols (ENABLE_EXPORTS / -rdynamic) when the code "
+         "under test is a shared library";
+}
 
 bool DescribeAddress(const void* p, AddressInfo* out) {
   Dl_info self{}, where{};

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "MockItNow/internal/platform.h"
+#include "MockItNow/internal/printer.h"
 
 namespace MockItNow {
 namespace internal {
@@ -266,6 +267,23 @@ bool DescribeAddress(const void* p, AddressInfo* out) {
 
 // PE has no PLT whose stubs address the GOT through %ebx.
 std::uintptr_t ModulePltGot(const void*) { return 0; }
+
+// A DLL's hook calls are bound when it is linked: to MockItNow::Hook's stub
+// (mockitnow_instrument() links it into SHARED and MODULE targets), which
+// jumps to the `_penter` the executable exports once the DLL has loaded.
+std::string ForeignHookReason(const void* target, const void* hook, bool unbound) {
+  if (unbound)
+    return "its hook call goes to MockItNow::Hook's _penter in its DLL, which "
+           "found no executable exporting MockItNow's _penter when the DLL "
+           "loaded: link MockItNow::MockItNow into the test executable itself, "
+           "not into a DLL";
+  return "its entry calls " + PrintPointer(target) + ", not MockItNow's _penter at " +
+         PrintPointer(hook) +
+         ": the module was linked with another _penter (MockItNow::MockItNow "
+         "inside a DLL under test, which makes a second dispatcher, or a "
+         "profiler's): link MockItNow::Hook into a DLL under test instead "
+         "(mockitnow_instrument() does for SHARED and MODULE targets)";
+}
 
 // No DWARF reader for PE images yet: inlined copies are not looked for, and
 // registration says so once (a note, not a failure).
