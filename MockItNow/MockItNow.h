@@ -51,8 +51,16 @@
 // never reaches the hook, weak or not.
 //
 //   MOCKITNOW_MOCKABLE int Tariff(int zone) { return zone * 3; }
+//
+// Windows (PE): GNU ld leaves a weak definition undefined, so gcc gets
+// noipa there, which hides the body from its callers as weak does. clang
+// has no such attribute and keeps weak: link with lld (-fuse-ld=lld), or
+// GNU ld fails with "undefined reference" (never a silent bypass).
 #if defined(__clang__)
 #define MOCKITNOW_MOCKABLE __attribute__((noinline, weak, disable_tail_calls))
+#elif defined(__GNUC__) && defined(_WIN32)
+#define MOCKITNOW_MOCKABLE \
+  __attribute__((noinline, noipa, optimize("no-optimize-sibling-calls")))
 #elif defined(__GNUC__)
 #define MOCKITNOW_MOCKABLE \
   __attribute__((noinline, weak, optimize("no-optimize-sibling-calls")))

@@ -78,6 +78,13 @@ mockitnow_consumer_test(consumer_builds_against_installed_package WITH_GTEST)
 # add_subdirectory of the sources, and FetchContent from a local git URL.
 mockitnow_consumer_test(consumer_add_subdirectory MODE add_subdirectory)
 mockitnow_consumer_test(consumer_fetchcontent MODE fetchcontent)
+# The code under test as a shared library (a DLL on Windows: MockItNow::Hook).
+# Windows and the Release legs of the normal backend: one run per compiler
+# and word size is enough, each costs a configure and a build.
+if(WIN32 OR (CMAKE_BUILD_TYPE STREQUAL "Release" AND MOCKITNOW_BACKEND STREQUAL "fentry" AND
+             NOT MOCKITNOW_PATCHABLE_TESTS AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize"))
+  mockitnow_consumer_test(consumer_shared_library MODE shared WITH_GTEST)
+endif()
 # A C-only project instrumenting its C library.
 mockitnow_consumer_test(consumer_c_only MODE c-only PROJECT consumer_c)
 if(CMAKE_SIZEOF_VOID_P EQUAL 4 AND CMAKE_CROSSCOMPILING_EMULATOR)

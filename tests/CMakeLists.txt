@@ -41,17 +41,16 @@ target_compile_definitions(test_register_symbol PRIVATE
 # (the README's platform section lists the same):
 #   cyg               the instrument-functions backend is Linux-only
 #   functions, nopie, plugin, plugin_hidden
-#                     ELF shared objects: PLT/GOT hooks, dlopen, -no-pie (a
-#                     DLL under test is the Windows counterpart, not built yet)
+#                     ELF shared objects: PLT/GOT hooks, dlopen, -no-pie
+#                     (test_dll is the Windows counterpart)
 #   inlined           reads DWARF with libdw: ELF only
 #   threads, stress, patchable, test_hc_hazards
 #                     POSIX signals, setenv, fork/wait status macros
 #   test_hc_icf_linked  gold's --icf=all (an ELF linker)
-#   exceptions, test_hc_abi
-#                     their code under test uses MOCKITNOW_MOCKABLE, whose
-#                     weak definitions mingw-w64's ld leaves undefined (even
-#                     for a caller in the same file); the macro needs a PE
-#                     spelling first
+#   exceptions, test_hc_abi (clang only)
+#                     their code under test uses MOCKITNOW_MOCKABLE, which is
+#                     weak with clang, and GNU ld leaves weak definitions
+#                     undefined in PE images (gcc spells it noipa there)
 
 # The backend comparison suite (both backends); with instrument-functions it
 # is the only one.
@@ -122,7 +121,10 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4)
 endif()
 set(MOCKITNOW_SRCS_gtest_order test_gtest_order_b.cpp)
 if(WIN32)
-  list(REMOVE_ITEM MOCKITNOW_TESTS functions plugin nopie inlined threads exceptions)
+  list(REMOVE_ITEM MOCKITNOW_TESTS functions plugin nopie inlined threads)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    list(REMOVE_ITEM MOCKITNOW_TESTS exceptions)  # MOCKITNOW_MOCKABLE: see above
+  endif()
 endif()
 
 # --- functions: another TU, a static library and a shared library ----------
@@ -199,6 +201,8 @@ set(MOCKITNOW_LIBS_inlined mockitnow_cut_inlined_o2 mockitnow_cut_inlined_nodebu
 set(MOCKITNOW_SRCS_multi_tu test_multi_tu_b.cpp)
 set(MOCKITNOW_CUT_multi_tu cut/multi_tu.cpp cut/multi_tu_callers.cpp)
 
+set(MOCKITNOW_CUT_LIBS_exceptions MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
+
 foreach(t IN LISTS MOCKITNOW_TESTS)
   set(_libs ${MOCKITNOW_TEST_LIBS})
   if(MOCKITNOW_CUT_${t})
@@ -208,6 +212,7 @@ foreach(t IN LISTS MOCKITNOW_TESTS)
     if(MOCKITNOW_KEEP_INLINING_${t})
       set(_keep KEEP_INLINING)
     endif()
+    target_link_libraries(mockitnow_cut_${t} PRIVATE ${MOCKITNOW_CUT_LIBS_${t}})
     mockitnow_test_instrument(mockitnow_cut_${t} ${_keep})
     list(APPEND _libs mockitnow_cut_${t})
   endif()

@@ -20,6 +20,10 @@
 //   4. `ArmPad()` / `DisarmPad()`: patch a pad into the hook call and back
 //      (reference-counted; the NOPs return when the last user disarms).
 //   5. `RefuseSignature()`: why the backend cannot mock a signature, or "".
+//   6. where a shared library's hook calls cannot be bound to the
+//      executable's thunk at load time (PE), MockItNow::Hook: a `__fentry__`
+//      stub linked into the library that jumps to the executable's thunk
+//      (abi/<abi>/hook-<abi>.S, os/<os>/hook-<os>.cpp); none on ELF.
 // Per object-file format (platform/objfmt/elf/): `LookupCodeSymbol()`, the symbol
 // at a function's entry and the compiler's clones of it; and
 // `FindInlinedCopies()`, the callers it was inlined into, from the debug

@@ -25,11 +25,13 @@ std::once_flag g_platform_once;
 // Where a function without a hook lives, when that is another module than
 // the one MockItNow is linked into: getenv is in libc.so.6, which is no code
 // under test, and "compile it with -pg -mfentry" is then the wrong advice.
-// Empty when the function is in this module (the usual advice fits).
+// Empty when the function is in this module (the usual advice fits), and
+// for another module's function whose entry calls some other hook
+// (`foreign_hook`: that module was built with one, the reason says which).
 // Appended to the "no hook call" reason, which stays first: a pure virtual's
 // slot, say, leads to __cxa_pure_virtual in libstdc++, and that reason is
 // still the right one there.
-std::string ForeignModuleHint(const void* code) {
+std::string ForeignModuleHint(const void* code, bool foreign_hook) {
   AddressInfo where;
   if (!DescribeAddress(code, &where) || where.module.empty() || where.own_module) return "";
   const std::string& path = where.module;
@@ -49,6 +51,7 @@ std::string ForeignModuleHint(const void* code) {
            "), a system library, which is not code under test and has no hook: mock the "
            "function of your own code that calls it instead";
   }
+  if (foreign_hook) return "";
   return "; it is defined in " + base + " (" + path +
          "), another module, which was not built with the hook: build that library "
          "with mockitnow_instrument(), or, if it is not your code under test, mock the "
@@ -273,8 +276,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   EntryInfo info = DecodeEntry(fn);
   if (!info.site)
     throw UsageError(cannot + info.error +
-                     (info.foreign_hook ? std::string()
-                                        : ForeignModuleHint(info.entry ? info.entry : fn)));
+                     ForeignModuleHint(info.entry ? info.entry : fn, info.foreign_hook));
   std::string refused = RefuseSignature(sig);
   if (!refused.empty()) throw UsageError(cannot + refused);
   if (Registration* existing = Lookup(info.site))

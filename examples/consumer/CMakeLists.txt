@@ -23,8 +23,15 @@ else()
   find_package(MockItNow CONFIG REQUIRED)
 endif()
 
-# The code under test, built with the hook.
-add_library(greeting STATIC greeting.cpp directory.cpp)
+# The code under test, built with the hook. CONSUMER_SHARED builds it as a
+# shared library: a DLL on Windows, into which mockitnow_instrument() links
+# MockItNow::Hook (the test executable keeps MockItNow::MockItNow).
+option(CONSUMER_SHARED "The code under test as a shared library (DLL)" OFF)
+if(CONSUMER_SHARED)
+  add_library(greeting SHARED greeting.cpp directory.cpp)
+else()
+  add_library(greeting STATIC greeting.cpp directory.cpp)
+endif()
 target_include_directories(greeting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 mockitnow_instrument(greeting)
 

@@ -14,6 +14,9 @@
 #                    executable must really be a PIE
 #   add_subdirectory MockItNow's sources (SOURCE_DIR) added to the consumer
 #   fetchcontent     FetchContent from SOURCE_DIR as a git URL, at its HEAD
+#   shared           the install, with the code under test as a shared library
+#                    (-DCONSUMER_SHARED=ON; on Windows a DLL carrying
+#                    MockItNow::Hook), which must really be one
 #   c-only           the install, consumed by a C-only project (CONSUMER_SOURCE_DIR
 #                    is examples/consumer_c): mockitnow_instrument() on a C
 #                    library, whose objects must then call the hook
@@ -96,6 +99,9 @@ elseif(MODE STREQUAL "fetchcontent")
   list(APPEND configure_args -DCONSUMER_MOCKITNOW_GIT=${SOURCE_DIR}
                              -DCONSUMER_MOCKITNOW_GIT_TAG=${head})
 endif()
+if(MODE STREQUAL "shared")
+  list(APPEND configure_args -DCONSUMER_SHARED=ON)
+endif()
 if(WITH_GTEST)
   list(APPEND configure_args -DCONSUMER_WITH_GTEST=ON)
   if(GTEST_CACHE_DIR)
@@ -133,6 +139,13 @@ if(MODE STREQUAL "c-only")
   endif()
   message(STATUS "consumer test (c-only): the C library is instrumented")
   return()
+endif()
+
+if(MODE STREQUAL "shared")
+  file(GLOB_RECURSE lib LIST_DIRECTORIES false ${build}/*greeting.dll ${build}/libgreeting.so)
+  if(NOT lib)
+    message(FATAL_ERROR "consumer test (shared): no greeting DLL or libgreeting.so under ${build}")
+  endif()
 endif()
 
 if(MODE STREQUAL "m32-pie")

@@ -43,7 +43,7 @@ int CalmChain(int x);          // Calm(x) * 2
 
 // cut/exceptions_same_tu.cpp: a MOCKITNOW_MOCKABLE callee and its caller.
 namespace ExcSameTu {
-int Probe(int x);              // x (noinline, weak)
+int Probe(int x);              // x (MOCKITNOW_MOCKABLE)
 int ProbeCaller(int x);        // Guard; Probe(x) + 1
 }  // namespace ExcSameTu
 

@@ -1,10 +1,13 @@
-// A callee and its caller in one TU. Without noinline + weak (what
-// MOCKITNOW_MOCKABLE expands to) the optimiser may infer the callee cannot
-// throw and drop the caller's unwind entries; with them it must not.
+// A callee and its caller in one TU. Without MOCKITNOW_MOCKABLE (noinline +
+// weak; noinline + noipa with gcc on Windows) the optimiser may infer the
+// callee cannot throw and drop the caller's unwind entries; with it, it must
+// not.
+#include <MockItNow/MockItNow.h>  // MOCKITNOW_MOCKABLE
+
 #include "cut/exceptions.h"
 
 namespace ExcSameTu {
-__attribute__((noinline, weak)) int Probe(int x) { return x; }
+MOCKITNOW_MOCKABLE int Probe(int x) { return x; }
 int ProbeCaller(int x) {
   Exc::Guard g;
   return Probe(x) + 1;

@@ -50,8 +50,8 @@ mockitnow_test_instrument(hc_cut_fpenv)
 mockitnow_add_gtest(test_hc_fpenv SOURCES test_fpenv.cpp LIBS hc_cut_fpenv LABELS hardcases)
 
 # ---- 4.3 ABI corpus ------------------------------------------------------------
-# (Not on Windows yet: MOCKITNOW_MOCKABLE, see tests/CMakeLists.txt.)
-if(NOT WIN32)
+# (Not with clang on Windows: MOCKITNOW_MOCKABLE, see tests/CMakeLists.txt.)
+if(NOT (WIN32 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
 add_library(hc_cut_abi STATIC cut/abi.cpp cut/abi_tail.cpp cut/abi_tail2.cpp)
 target_link_libraries(hc_cut_abi PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
 target_include_directories(hc_cut_abi PUBLIC ${_hc_dir} ${_hc_dir}/..)
