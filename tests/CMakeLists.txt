@@ -375,6 +375,23 @@ if(NOT WIN32 AND CMAKE_SIZEOF_VOID_P EQUAL 8 AND CMAKE_BUILD_TYPE STREQUAL "Rele
     RUN_SERIAL ON)  # it builds a project: do not compete with other tests
 endif()
 
+# The Win64 column of the bench (bench/win64) builds and runs under wine:
+# the gcc Release leg.
+if(WIN32 AND CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME bench.win64_builds_and_runs
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/bench_win64_smoke
+      "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+      -DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}
+      "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBenchSmoke.cmake)
+  set_tests_properties(bench.win64_builds_and_runs PROPERTIES
+    LABELS bench
+    TIMEOUT 900
+    RUN_SERIAL ON)
+endif()
+
 # The refusals are static_asserts in words, and the first error.
 # They depend on the compiler only (not on the build type, the ABI or the
 # backend), so they run on the Debug legs of the normal backend, where each
