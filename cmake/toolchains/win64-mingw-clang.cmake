@@ -31,8 +31,10 @@ set(CMAKE_C_FLAGS_INIT "${_sysroot} -femulated-tls")
 set(CMAKE_ASM_FLAGS_INIT "${_sysroot}")
 set(CMAKE_CXX_FLAGS_INIT
     "${_sysroot} -femulated-tls -isystem ${_gcc}/include/c++ -isystem ${_gcc}/include/c++/${MOCKITNOW_MINGW_TRIPLE} -isystem ${_gcc}/include/c++/backward")
+# -pthread: libgcc_eh's emulated TLS needs winpthreads after it on the link
+# line (a static DLL fails with "undefined reference to pthread_key_create").
 foreach(_kind EXE SHARED MODULE)
-  set(CMAKE_${_kind}_LINKER_FLAGS_INIT "${_sysroot} -L${_gcc}")
+  set(CMAKE_${_kind}_LINKER_FLAGS_INIT "${_sysroot} -L${_gcc} -pthread")
 endforeach()
 # clang puts its own -lstdc++ last, after which winpthread (which libstdc++
 # needs with the posix thread model) is not searched again: both are named
