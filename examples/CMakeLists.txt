@@ -100,6 +100,14 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 else()
   set(_mockitnow_make_compiler gcc)
 endif()
+# A cross clang (the win64 clang toolchain) names its target and the
+# libraries it needs by hand apart from the flags; make has only the flags.
+set(_mockitnow_make_target "")
+set(_mockitnow_make_libs "")
+if(CMAKE_CXX_COMPILER_TARGET)
+  set(_mockitnow_make_target "--target=${CMAKE_CXX_COMPILER_TARGET} ")
+  set(_mockitnow_make_libs " ${CMAKE_CXX_STANDARD_LIBRARIES}")
+endif()
 add_test(NAME install.make_pkg_config
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${CMAKE_BINARY_DIR}
@@ -108,10 +116,11 @@ add_test(NAME install.make_pkg_config
     -DCONFIG=$<CONFIG>
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DCOMPILER=${_mockitnow_make_compiler}
-    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_mockitnow_build_type}}"
-    "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+    "-DCXX_FLAGS=${_mockitnow_make_target}${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_mockitnow_build_type}}"
+    "-DEXE_LINKER_FLAGS=${_mockitnow_make_target}${CMAKE_EXE_LINKER_FLAGS}${_mockitnow_make_libs}"
     -DINSTALL_LIBDIR=${CMAKE_INSTALL_LIBDIR}
     "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+    -DEXE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/make/RunMakeTest.cmake)
 set_tests_properties(install.make_pkg_config PROPERTIES
   LABELS install

@@ -3,7 +3,9 @@
 # builds and runs this example (examples/make) with only make and pkg-config
 # against that prefix, with this build's compiler and flags.
 # Variables: BUILD_DIR SOURCE_DIR WORK_DIR CXX_COMPILER COMPILER (gcc|clang)
-#   CXX_FLAGS EXE_LINKER_FLAGS INSTALL_LIBDIR [CONFIG EMULATOR]
+#   CXX_FLAGS EXE_LINKER_FLAGS INSTALL_LIBDIR [CONFIG EMULATOR EXE_SUFFIX]
+#   (EXE_SUFFIX: the program's suffix, where `$(CXX) -dumpmachine` cannot
+#   tell it: a cross clang given its target in CXXFLAGS)
 cmake_minimum_required(VERSION 3.20)
 
 function(run step)
@@ -45,9 +47,13 @@ endforeach()
 
 # The example, copied so that its objects stay out of the sources.
 file(COPY ${SOURCE_DIR}/ DESTINATION ${WORK_DIR}/src PATTERN "*.cmake" EXCLUDE)
+set(exe_arg)
+if(EXE_SUFFIX)
+  set(exe_arg "EXE=${EXE_SUFFIX}")
+endif()
 run("make check" make -C ${WORK_DIR}/src check
     "CXX=${CXX_COMPILER}" "COMPILER=${COMPILER}" "CXXFLAGS=${CXX_FLAGS}"
-    "LDFLAGS=${EXE_LINKER_FLAGS}" "RUN=${EMULATOR}")
+    "LDFLAGS=${EXE_LINKER_FLAGS}" "RUN=${EMULATOR}" ${exe_arg})
 message(STATUS "${out}")
 if(NOT out MATCHES "test_heating: passed")
   message(FATAL_ERROR "make + pkg-config test: the example's test did not report a pass")
