@@ -92,14 +92,6 @@ function(mockitnow_instrument target)
         list(APPEND _gnu_flags -mfentry-name=_penter)
       endif()
     endif()
-    if(WIN32)
-      # clang's integrated assembler writes a long source file name into
-      # .file auxiliary records, which GNU ld cuts to 14 characters in the
-      # image; GNU as puts it in the string table, which ld keeps, so
-      # REGISTER_SYMBOL can tell two static functions of one name apart by
-      # their file (as with gcc).
-      list(APPEND _clang_flags -fno-integrated-as)
-    endif()
   elseif(MOCKITNOW_BACKEND STREQUAL "instrument-functions")
     if(MIN_PATCHABLE)
       message(FATAL_ERROR "mockitnow_instrument(${target} PATCHABLE): patchable pads need "
