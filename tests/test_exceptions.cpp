@@ -176,12 +176,13 @@ TEST(Exceptions, SameTuMockableCalleeThrowsThroughItsCaller) {
   const int unwound = Exc::g_unwound;
   RECORD {}
   REPLAY { EXPECT_THROW(ExcSameTu::ProbeCaller(1), std::runtime_error); }
-#if defined(_WIN32) && !defined(__clang__) && defined(__OPTIMIZE__)
+#if defined(_WIN32) && !defined(__clang__)
   // The documented exception on Windows: without weak (which GNU ld cannot
-  // link for PE), gcc's local nothrow discovery still marks the callee
-  // nothrow and its same-TU caller loses the cleanup, so the exception
-  // passes but ~Guard does not run. The rule there: define a function whose
-  // mock throws in another file than its callers.
+  // link for PE), gcc's C++ front end marks a callee whose body cannot throw
+  // nothrow, at every optimisation level, and its same-TU caller gets no
+  // cleanup, so the exception passes but ~Guard does not run. The rule
+  // there: define a function whose mock throws in another file than its
+  // callers.
   EXPECT_EQ(Exc::g_unwound - unwound, 0);
 #else
   EXPECT_EQ(Exc::g_unwound - unwound, 1);
