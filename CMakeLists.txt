@@ -109,6 +109,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/MockItNowConfig.cmake
 install(FILES cmake/toolchains/i386-linux.cmake
               cmake/toolchains/win64-mingw-gcc.cmake
               cmake/toolchains/win64-mingw-clang.cmake
+              cmake/toolchains/win32-mingw-gcc.cmake
               cmake/toolchains/mingw-common.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/MockItNow/toolchains)
 install(PROGRAMS tools/wine-run
@@ -125,4 +126,7 @@ if(MOCKITNOW_BUILD_TESTS)
 endif()
 if(MOCKITNOW_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(MOCKITNOW_BUILD_ONLY AND MOCKITNOW_BUILD_TESTS)
+  include(tests/BuildOnlyChecks.cmake)  # what ctest runs where nothing built can run
 endif()

@@ -86,7 +86,11 @@ function(mockitnow_instrument target)
       set(_flags -fpatchable-function-entry=5)
     else()
       set(_flags -pg -mfentry)
-      if(WIN32)
+      if(WIN32 AND CMAKE_SIZEOF_VOID_P EQUAL 4)
+        # MSVC /Gh's hook as its x86 objects spell it (_penter with the
+        # i386 underscore); gcc writes the name given as it is.
+        list(APPEND _gnu_flags -mfentry-name=__penter)
+      elseif(WIN32)
         # MSVC /Gh's name for the hook; clang has no such flag and calls
         # __fentry__, which the Windows thunk also answers to.
         list(APPEND _gnu_flags -mfentry-name=_penter)
@@ -188,4 +192,7 @@ function(mockitnow_instrument target)
   endif()
   set_property(TARGET ${target} PROPERTY INTERPROCEDURAL_OPTIMIZATION OFF)
   set_property(TARGET ${target} APPEND PROPERTY MOCKITNOW_INSTRUMENTED ON)
+  if(MIN_PATCHABLE)
+    set_property(TARGET ${target} PROPERTY MOCKITNOW_INSTRUMENTED_PATCHABLE ON)
+  endif()
 endfunction()

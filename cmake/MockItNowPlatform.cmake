@@ -11,7 +11,7 @@
 #   platform/os/<os>/                    memory and page protection, holding
 #                                        threads while code is patched
 # Linux: x86_64-sysv / i386-sysv, elf, linux. Windows (mingw-w64):
-# x86_64-win64, pe, windows. Adding an ABI is one folder under platform/abi
+# x86_64-win64 / i386-win32, pe, windows. Adding an ABI is one folder under platform/abi
 # and one line below; what each must implement is in
 # MockItNow/internal/platform.h.
 include_guard(GLOBAL)
@@ -30,7 +30,7 @@ elseif(WIN32)
   if(CMAKE_SIZEOF_VOID_P EQUAL 8)
     set(MOCKITNOW_ABI x86_64-win64)
   else()
-    message(FATAL_ERROR "MockItNow: the 32-bit Windows (i386-win32) port is not built yet")
+    set(MOCKITNOW_ABI i386-win32)
   endif()
   set(MOCKITNOW_OBJFMT pe)
   set(MOCKITNOW_OS windows)
@@ -93,8 +93,10 @@ endif()
 # x86-64 libdw-dev of an x86-64 host is no use to an -m32 build.
 set(_mockitnow_libdw_ok OFF)
 if(NOT MOCKITNOW_OBJFMT STREQUAL "elf")
-  # PE images: symbols from the COFF symbol table (objfmt/pe); no DWARF
-  # reader yet, so inlined copies are not looked for.
+  # PE images: symbols from the COFF symbol table (objfmt/pe), and the
+  # compile units' files from DWARF where COFF lost them; inlined copies
+  # are not looked for yet.
+  list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_platform}/objfmt/pe/dwarf-units-pe.cpp)
   set(MOCKITNOW_HAS_LIBDW OFF)
   message(STATUS "MockItNow: port ${MOCKITNOW_ABI}, backend ${MOCKITNOW_BACKEND}")
   return()

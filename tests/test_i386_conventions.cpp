@@ -32,11 +32,20 @@ struct RawResult {
 extern "C" void mockitnow_test_rawcall(const void* fn, const std::uint32_t* words, int n,
                                        std::uint32_t eax, std::uint32_t ecx,
                                        std::uint32_t edx, RawResult* out);
+// The symbol as each object format spells it (Win32: the C underscore).
+#if defined(_WIN32)
+#define MOCKITNOW_RAWCALL "_mockitnow_test_rawcall"
+#define MOCKITNOW_RAWCALL_TYPE ".def " MOCKITNOW_RAWCALL "; .scl 3; .type 32; .endef"
+#define MOCKITNOW_RAWCALL_SIZE ""
+#else
+#define MOCKITNOW_RAWCALL "mockitnow_test_rawcall"
+#define MOCKITNOW_RAWCALL_TYPE ".type " MOCKITNOW_RAWCALL ", @function"
+#define MOCKITNOW_RAWCALL_SIZE ".size " MOCKITNOW_RAWCALL ", .-" MOCKITNOW_RAWCALL
+#endif
 asm(R"(
         .text
         .p2align 4
-        .type   mockitnow_test_rawcall, @function
-mockitnow_test_rawcall:
+)" MOCKITNOW_RAWCALL_TYPE "\n" MOCKITNOW_RAWCALL R"(:
         pushl   %ebp
         movl    %esp, %ebp
         pushl   %ebx
@@ -72,8 +81,7 @@ mockitnow_test_rawcall:
         popl    %ebx
         popl    %ebp
         ret
-        .size   mockitnow_test_rawcall, .-mockitnow_test_rawcall
-)");
+)" MOCKITNOW_RAWCALL_SIZE "\n");
 
 RawResult Raw(const void* fn, std::vector<std::uint32_t> words, std::uint32_t eax = 0,
               std::uint32_t ecx = 0, std::uint32_t edx = 0) {

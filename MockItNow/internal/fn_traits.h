@@ -42,20 +42,42 @@ enum class CallConv {
   kFastcall,  // __attribute__((fastcall)): ecx, edx; callee pops the rest
   kStdcall,   // __attribute__((stdcall)): callee pops
   kThiscall,  // __attribute__((thiscall)): ecx = first argument; callee pops
+  kVectorcall,  // __attribute__((vectorcall)), Windows x64 (clang): vectors in xmm0-5
 };
 
-// X(NAME, ATTR) for every non-default convention of the target. x86-64
-// ignores these attributes (with a warning), so it has none.
+// X(NAME, ATTR) for every non-default convention of the target: of free
+// functions (MOCKITNOW_FOR_EACH_CALLCONV_) and of member functions
+// (..._MEMBER_CALLCONV_), and MOCKITNOW_MEMBER_CONV_, what a member without
+// an attribute uses. i386 System V passes `this` like any first argument.
+// Win32 (mingw gcc, as MSVC) calls members thiscall, and there a member
+// pointer type spelled thiscall (or cdecl: gcc 12 then calls it thiscall
+// all the same) is the plain one, so only the other attributes make new
+// member types. x86-64 has one: __vectorcall, on Windows with clang (gcc
+// has no such convention); the others it ignores, with a warning.
 #if defined(__i386__)
-#define MOCKITNOW_FOR_EACH_CALLCONV_(X)           \
+#define MOCKITNOW_I386_CALLCONV_(X)               \
   X(kRegparm1, __attribute__((regparm(1))))       \
   X(kRegparm2, __attribute__((regparm(2))))       \
   X(kRegparm3, __attribute__((regparm(3))))       \
   X(kFastcall, __attribute__((fastcall)))         \
-  X(kStdcall, __attribute__((stdcall)))           \
-  X(kThiscall, __attribute__((thiscall)))
+  X(kStdcall, __attribute__((stdcall)))
+#define MOCKITNOW_FOR_EACH_CALLCONV_(X) \
+  MOCKITNOW_I386_CALLCONV_(X) X(kThiscall, __attribute__((thiscall)))
+#if defined(_WIN32)
+#define MOCKITNOW_FOR_EACH_MEMBER_CALLCONV_(X) MOCKITNOW_I386_CALLCONV_(X)
+#define MOCKITNOW_MEMBER_CONV_ kThiscall
+#else
+#define MOCKITNOW_FOR_EACH_MEMBER_CALLCONV_(X) MOCKITNOW_FOR_EACH_CALLCONV_(X)
+#define MOCKITNOW_MEMBER_CONV_ kDefault
+#endif
+#elif defined(__x86_64__) && defined(_WIN32) && defined(__clang__)
+#define MOCKITNOW_FOR_EACH_CALLCONV_(X) X(kVectorcall, __attribute__((vectorcall)))
+#define MOCKITNOW_FOR_EACH_MEMBER_CALLCONV_(X) MOCKITNOW_FOR_EACH_CALLCONV_(X)
+#define MOCKITNOW_MEMBER_CONV_ kDefault
 #else
 #define MOCKITNOW_FOR_EACH_CALLCONV_(X)
+#define MOCKITNOW_FOR_EACH_MEMBER_CALLCONV_(X)
+#define MOCKITNOW_MEMBER_CONV_ kDefault
 #endif
 
 // ConvFn<C, R, P...>::type: pointer to R(P...) called with convention C
@@ -157,8 +179,8 @@ MOCKITNOW_FOR_EACH_CALLCONV_(MOCKITNOW_FREE_TRAITS_ALL_)
   MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, const noexcept, const, true, true)    \
   MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, & noexcept, , false, true)            \
   MOCKITNOW_MEMBER_TRAITS_(CONV, ATTR, const& noexcept, const, true, true)
-MOCKITNOW_MEMBER_TRAITS_ALL_(kDefault, )
-MOCKITNOW_FOR_EACH_CALLCONV_(MOCKITNOW_MEMBER_TRAITS_ALL_)
+MOCKITNOW_MEMBER_TRAITS_ALL_(MOCKITNOW_MEMBER_CONV_, )
+MOCKITNOW_FOR_EACH_MEMBER_CALLCONV_(MOCKITNOW_MEMBER_TRAITS_ALL_)
 #undef MOCKITNOW_MEMBER_TRAITS_ALL_
 #undef MOCKITNOW_MEMBER_TRAITS_
 

@@ -91,7 +91,8 @@ bool ArmPad(const EntryInfo& info, std::string* error);
 // Undo one ArmPad(); the last one writes the original NOPs back.
 void DisarmPad(const unsigned char* pad);
 
-// The fast redirect (Mocker::SetFastRedirect; x86-64 only, so far): the pad
+// The fast redirect (Mocker::SetFastRedirect; x86-64 only, so far: the i386
+// ports arm the ordinary way): the pad
 // becomes `jmp` to one of a fixed pool of pre-assembled stubs, each bound
 // for good to one pad's site, which sends every call to
 // mockitnow_fast_dispatch(slot). A slot's owner/registration say which
@@ -265,8 +266,9 @@ void PlatformInit();
 // in time); `*error` says which and why.
 bool WhileOtherThreadsHeld(const unsigned char* skip_from, const unsigned char* skip_to,
                            bool (*write)(void* arg), void* arg, std::string* error);
-// Implemented by platform/abi/<abi>, for the handler above: where the
-// interrupted program counter is in the handler's ucontext_t.
+// Implemented by platform/abi/<abi>, for the holder above: where the
+// interrupted program counter is in the signal handler's ucontext_t (Linux)
+// or in the held thread's CONTEXT (Windows, GetThreadContext).
 std::uintptr_t* InterruptedPc(void* ucontext);
 // Implemented by platform/abi/<abi>: what a held thread does last, before
 // its handler returns (i386: rewrites its own TLS descriptor, see there).

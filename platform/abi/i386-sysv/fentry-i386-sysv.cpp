@@ -31,17 +31,8 @@ void PlatformInit() {
   if (cpu.avx) mockitnow_vector_mode = 2;  // ymm0-2
 }
 
-// The thunk keeps xmm0-2 / ymm0-2 intact, not zmm0-2: restoring a ymm
-// register with a VEX move clears bits 511:256, so a 64-byte vector argument
-// (or a trampoline returning one) would lose its upper half.
 std::string RefuseSignature(const SignatureInfo& sig) {
-  if (sig.max_vector_size > 32) {
-    return "it passes or returns a " + std::to_string(sig.max_vector_size) +
-           "-byte vector (__m512 and the like) by value, which the i386 thunk cannot "
-           "preserve (it keeps xmm/ymm0-2, not the AVX-512 zmm registers); pass it by "
-           "pointer or reference";
-  }
-  return {};
+  return RefuseVectorWiderThanYmm(sig.max_vector_size, "i386", "xmm/ymm0-2");
 }
 
 std::uintptr_t* InterruptedPc(void* ucontext) {

@@ -1,9 +1,13 @@
-// Windows x64 port: picks the vector width the thunk saves, and says which
-// signatures the Microsoft x64 convention lets it mock.
+// Windows x64 port: picks the vector width the thunk saves, says which
+// signatures the Microsoft x64 convention lets it mock, and where a held
+// thread's program counter is.
 //
 // The width is chosen once from CPUID and XGETBV, as on System V: saving
 // only xmm would lose the upper halves of __m256 arguments (__vectorcall)
 // when the dispatcher runs vzeroupper; saving zmm without AVX-512 faults.
+#include <windows.h>
+
+#include <cstdint>
 #include <string>
 
 #include "MockItNow/internal/core.h"
@@ -27,6 +31,12 @@ void PlatformInit() {
 // argument of every convention mingw and clang emit for Win64 (the hidden
 // result pointer in rcx, `this` in rcx or, with a hidden result, in rdx).
 std::string RefuseSignature(const SignatureInfo&) { return {}; }
+
+// For the thread holder (platform/os/windows): `context` is a CONTEXT read
+// with GetThreadContext.
+std::uintptr_t* InterruptedPc(void* context) {
+  return reinterpret_cast<std::uintptr_t*>(&static_cast<CONTEXT*>(context)->Rip);
+}
 
 }  // namespace internal
 }  // namespace MockItNow

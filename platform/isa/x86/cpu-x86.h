@@ -5,6 +5,9 @@
 
 #include <cpuid.h>
 
+#include <cstddef>
+#include <string>
+
 namespace MockItNow {
 namespace internal {
 
@@ -31,6 +34,20 @@ inline X86VectorState ProbeX86VectorState() {
   s.avx512 = s.avx && __get_cpuid_count(7, 0, &a, &b, &c, &d) && (b & (1u << 16)) &&
              (xcr0 & 0xe6) == 0xe6;
   return s;
+}
+
+// For a thunk that keeps xmm/ymm argument registers but not zmm (the i386
+// ports): restoring a ymm register with a VEX move clears bits 511:256, so
+// a wider vector argument or result would lose its upper half. Why such a
+// signature is refused ("" if it is not); `thunk` names the port's thunk,
+// `kept` the registers it keeps.
+inline std::string RefuseVectorWiderThanYmm(std::size_t max_vector_size, const char* thunk,
+                                            const char* kept) {
+  if (max_vector_size <= 32) return {};
+  return "it passes or returns a " + std::to_string(max_vector_size) +
+         "-byte vector (__m512 and the like) by value, which the " + thunk +
+         " thunk cannot preserve (it keeps " + kept +
+         ", not the AVX-512 zmm registers); pass it by pointer or reference";
 }
 
 }  // namespace internal

@@ -69,7 +69,7 @@ int HoldNewThreads(std::vector<Held>* held, const unsigned char* skip_from,
       CloseHandle(snap);
       return -1;
     }
-    std::uintptr_t& pc = reinterpret_cast<std::uintptr_t&>(ctx.Rip);  // x86-64 only, so far
+    std::uintptr_t& pc = *InterruptedPc(&ctx);  // Rip or Eip (platform/abi)
     const auto from = reinterpret_cast<std::uintptr_t>(skip_from);
     const auto to = reinterpret_cast<std::uintptr_t>(skip_to);
     if (pc > from && pc < to) {
