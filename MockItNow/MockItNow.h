@@ -53,9 +53,12 @@
 //   MOCKITNOW_MOCKABLE int Tariff(int zone) { return zone * 3; }
 //
 // Windows (PE): GNU ld leaves a weak definition undefined, so gcc gets
-// noipa there, which hides the body from its callers as weak does. clang
-// has no such attribute and keeps weak: link with lld (-fuse-ld=lld), or
-// GNU ld fails with "undefined reference" (never a silent bypass).
+// noipa there: callers keep the call and its result, but gcc's front end
+// still treats a body that cannot throw as nothrow, so a same-file caller's
+// destructors are skipped when the mock throws (define such a function in
+// another file than its callers). clang has no such attribute and keeps
+// weak: link with lld (-fuse-ld=lld), or GNU ld fails with "undefined
+// reference" (never a silent bypass).
 #if defined(__clang__)
 #define MOCKITNOW_MOCKABLE __attribute__((noinline, weak, disable_tail_calls))
 #elif defined(__GNUC__) && defined(_WIN32)

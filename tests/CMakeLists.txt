@@ -47,10 +47,16 @@ target_compile_definitions(test_register_symbol PRIVATE
 #   threads, stress, patchable, test_hc_hazards
 #                     POSIX signals, setenv, fork/wait status macros
 #   test_hc_icf_linked  gold's --icf=all (an ELF linker)
-#   exceptions, test_hc_abi (clang only)
-#                     their code under test uses MOCKITNOW_MOCKABLE, which is
-#                     weak with clang, and GNU ld leaves weak definitions
-#                     undefined in PE images (gcc spells it noipa there)
+
+# MOCKITNOW_MOCKABLE is weak with clang, and GNU ld leaves weak definitions
+# undefined in PE images (gcc spells it noipa there): with clang on Windows,
+# what uses it (test_exceptions, test_hc_abi) is linked with lld, as the
+# README tells users to.
+function(mockitnow_link_mockable target)
+  if(WIN32 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_link_options(${target} PRIVATE -fuse-ld=lld)
+  endif()
+endfunction()
 
 # The backend comparison suite (both backends); with instrument-functions it
 # is the only one.
@@ -122,8 +128,11 @@ endif()
 set(MOCKITNOW_SRCS_gtest_order test_gtest_order_b.cpp)
 if(WIN32)
   list(REMOVE_ITEM MOCKITNOW_TESTS functions plugin nopie inlined threads)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    list(REMOVE_ITEM MOCKITNOW_TESTS exceptions)  # MOCKITNOW_MOCKABLE: see above
+  # __vectorcall (xmm0-5 by position, vector aggregates in registers): a
+  # Microsoft convention clang has on Windows x64 and gcc does not.
+  if(CMAKE_SIZEOF_VOID_P EQUAL 8 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    list(APPEND MOCKITNOW_TESTS vectorcall)
+    set(MOCKITNOW_CUT_vectorcall cut/vectorcall.cpp cut/vectorcall_callers.cpp)
   endif()
 endif()
 
@@ -219,6 +228,7 @@ foreach(t IN LISTS MOCKITNOW_TESTS)
   mockitnow_add_gtest(test_${t} SOURCES test_${t}.cpp ${MOCKITNOW_SRCS_${t}}
                       LIBS ${_libs} ${MOCKITNOW_LIBS_${t}})
 endforeach()
+mockitnow_link_mockable(test_exceptions)
 # Our headers give users no warnings at -Wall -Wextra: the direct API's test,
 # which instantiates every verb over many signatures, is built with -Werror
 # on every leg (test_hc_abi does the same for the ABI corpus, up to 20

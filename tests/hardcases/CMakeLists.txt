@@ -50,15 +50,14 @@ mockitnow_test_instrument(hc_cut_fpenv)
 mockitnow_add_gtest(test_hc_fpenv SOURCES test_fpenv.cpp LIBS hc_cut_fpenv LABELS hardcases)
 
 # ---- 4.3 ABI corpus ------------------------------------------------------------
-# (Not with clang on Windows: MOCKITNOW_MOCKABLE, see tests/CMakeLists.txt.)
-if(NOT (WIN32 AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+# (With clang on Windows linked by lld: MOCKITNOW_MOCKABLE, see tests/CMakeLists.txt.)
 add_library(hc_cut_abi STATIC cut/abi.cpp cut/abi_tail.cpp cut/abi_tail2.cpp)
 target_link_libraries(hc_cut_abi PUBLIC MockItNow::MockItNow)  # MOCKITNOW_MOCKABLE
 target_include_directories(hc_cut_abi PUBLIC ${_hc_dir} ${_hc_dir}/..)
 mockitnow_test_instrument(hc_cut_abi)
 mockitnow_add_gtest(test_hc_abi
   SOURCES test_abi.cpp test_abi_aggregates.cpp test_abi_memory.cpp test_abi_misc.cpp test_abi_calls.cpp LIBS hc_cut_abi LABELS hardcases)
-endif()
+mockitnow_link_mockable(test_hc_abi)
 
 # Variadic functions are refused at compile time, with a message saying so.
 add_test(NAME hardcases.variadic_refused_at_compile_time

@@ -8,8 +8,10 @@
 // local (C_STAT) symbols and the `.file` records that name each translation
 // unit: the same facts ELF's .symtab gives. The loader does not map it, so
 // each module's file is read once. Names are Itanium-mangled (mingw gcc and
-// clang), so the demangler serves as on Linux. (x86-64 only: the i386 ABI's
-// leading underscore on every symbol is for the Win32 port to take off.)
+// clang), so the demangler serves as on Linux, once PE's decoration is off
+// (`@@<bytes>` after a __vectorcall symbol; Win32: `_` before every cdecl
+// symbol, `@` before a fastcall one, `@<bytes>` after a stdcall or fastcall
+// one).
 #include <windows.h>
 #include <tlhelp32.h>
 
@@ -26,6 +28,7 @@
 
 #include "MockItNow/internal/platform.h"
 #include "MockItNow/internal/printer.h"
+#include "platform/objfmt/pe/dwarf-units-pe.h"
 
 namespace MockItNow {
 namespace internal {
@@ -46,6 +49,27 @@ struct ObjectSymbols {
 };
 
 constexpr std::size_t kSymbolSize = 18;  // sizeof(IMAGE_SYMBOL), unpadded
+constexpr bool k32 = sizeof(void*) == 4;
+
+// True if name[at..] is one or more decimal digits.
+bool DigitsFrom(const std::string& name, std::size_t at) {
+  return at < name.size() && name.find_first_not_of("0123456789", at) == std::string::npos;
+}
+
+// PE's decoration taken off a symbol: __vectorcall's `f@@24` (both ports),
+// and Win32's `_f`, `_f@8` (stdcall) and `@f@8` (fastcall), all `f`.
+void Undecorate(std::string* name) {
+  const std::size_t vc = name->rfind("@@");
+  if (vc != std::string::npos && vc > 0 && DigitsFrom(*name, vc + 2)) {
+    name->erase(vc);
+    return;
+  }
+  if (!k32 || name->empty() || ((*name)[0] != '_' && (*name)[0] != '@')) return;
+  const bool sized = (*name)[0] == '@' || name->find('@') != std::string::npos;
+  name->erase(0, 1);
+  const std::size_t at = name->rfind('@');
+  if (sized && at != std::string::npos && DigitsFrom(*name, at + 1)) name->erase(at);
+}
 
 template <typename T>
 bool ReadAt(const std::vector<char>& f, std::size_t at, T* out) {
@@ -82,6 +106,29 @@ std::string SymbolName(const std::vector<char>& f, std::size_t sym, std::size_t 
   return std::string(f.data() + strtab + offset);
 }
 
+// Gives the symbols whose `.file` name was cut (cut[file]) the name of the
+// compile unit holding them, from the image's DWARF; those the debug
+// information does not cover keep the cut name.
+void NameCutFiles(const std::vector<char>& f, std::uintptr_t base, const std::vector<bool>& cut,
+                  ObjectSymbols* out) {
+  std::uint64_t image_base = 0;
+  std::vector<DwarfUnit> units = ReadDwarfUnits(f, &image_base);
+  if (units.empty()) return;
+  std::sort(units.begin(), units.end(),
+            [](const DwarfUnit& a, const DwarfUnit& b) { return a.low < b.low; });
+  std::map<std::string, int> index;
+  for (Sym& s : out->syms) {
+    if (s.file < 0 || !cut[static_cast<std::size_t>(s.file)]) continue;
+    const std::uint64_t at = s.address - base + image_base;  // the link-time address
+    auto u = std::upper_bound(units.begin(), units.end(), at,
+                              [](std::uint64_t a, const DwarfUnit& x) { return a < x.low; });
+    if (u == units.begin() || at >= (--u)->high) continue;
+    auto [it, added] = index.emplace(u->name, static_cast<int>(out->files.size()));
+    if (added) out->files.push_back(u->name);
+    s.file = it->second;
+  }
+}
+
 // Reads the symbols of the image at `path`, loaded at `base`.
 void ReadSymbols(const std::string& path, std::uintptr_t base, ObjectSymbols* out) {
   const std::vector<char> f = ReadFile(path);
@@ -94,6 +141,10 @@ void ReadSymbols(const std::string& path, std::uintptr_t base, ObjectSymbols* ou
     if (!ReadAt(f, sections + i * sizeof(IMAGE_SECTION_HEADER), &sec[i])) return;
   const std::size_t symtab = fh.PointerToSymbolTable;
   const std::size_t strtab = symtab + kSymbolSize * fh.NumberOfSymbols;
+  // Files whose name GNU ld may have cut: clang writes a `.file` name into
+  // aux records (not the string table), and ld keeps only 14 characters of
+  // the first one, zeroing the rest of it.
+  std::vector<bool> cut;
   for (std::size_t i = 0; i < fh.NumberOfSymbols; ++i) {
     const std::size_t at = symtab + i * kSymbolSize;
     std::uint32_t value;
@@ -108,15 +159,19 @@ void ReadSymbols(const std::string& path, std::uintptr_t base, ObjectSymbols* ou
       // in the string table, referred to as a symbol's long name is.
       const std::size_t name = at + kSymbolSize;
       std::uint32_t zeros = 1;
-      if (ReadAt(f, name, &zeros) && zeros == 0)
+      if (ReadAt(f, name, &zeros) && zeros == 0) {
         out->files.push_back(SymbolName(f, name, strtab));
-      else if (name + kSymbolSize * aux <= f.size())
+        cut.push_back(false);
+      } else if (name + kSymbolSize * aux <= f.size()) {
         out->files.emplace_back(f.data() + name, strnlen(f.data() + name, kSymbolSize * aux));
+        cut.push_back(out->files.back().size() == 14);
+      }
     } else if (section > 0 && section <= static_cast<int>(sec.size()) &&
                (storage == IMAGE_SYM_CLASS_EXTERNAL || storage == IMAGE_SYM_CLASS_STATIC)) {
       const IMAGE_SECTION_HEADER& s = sec[static_cast<std::size_t>(section - 1)];
       Sym sym;
       sym.name = SymbolName(f, at, strtab);
+      Undecorate(&sym.name);
       sym.address = base + s.VirtualAddress + value;
       sym.local = storage == IMAGE_SYM_CLASS_STATIC;
       sym.code = (s.Characteristics & IMAGE_SCN_MEM_EXECUTE) && (type >> 4) == 2;  // function
@@ -128,6 +183,7 @@ void ReadSymbols(const std::string& path, std::uintptr_t base, ObjectSymbols* ou
   }
   std::sort(out->syms.begin(), out->syms.end(),
             [](const Sym& a, const Sym& b) { return a.address < b.address; });
+  if (std::find(cut.begin(), cut.end(), true) != cut.end()) NameCutFiles(f, base, cut, out);
   for (const Sym& s : out->syms) {
     const std::size_t dot = s.name.find('.');
     if (s.code && dot != std::string::npos && IsCloneSuffix(s.name.substr(dot)))
@@ -285,16 +341,19 @@ std::string ForeignHookReason(const void* target, const void* hook, bool unbound
          "(mockitnow_instrument() does for SHARED and MODULE targets)";
 }
 
-// No DWARF reader for PE images yet: inlined copies are not looked for, and
-// registration says so once (a note, not a failure).
+// PE images' DWARF is read for compile units only (dwarf-units-pe.cpp):
+// inlined copies are not looked for, and registration says so once (a
+// note, not a failure).
 void FindInlinedCopies(const void*, InlinedCopies* out) {
   *out = InlinedCopies();
-  out->why = "MockItNow does not read the debug information of Windows images yet";
+  out->why = "MockItNow does not read where functions were inlined from the debug "
+             "information of Windows images yet";
 }
 
 void DescribeFunction(const void*, DebugFunction* out) {
   *out = DebugFunction();
-  out->why = "MockItNow does not read the debug information of Windows images yet";
+  out->why = "MockItNow does not read where functions were inlined from the debug "
+             "information of Windows images yet";
 }
 
 std::vector<std::string> FindInlinedOnly(const std::string&) { return {}; }
