@@ -383,6 +383,22 @@ if(NOT WIN32 AND CMAKE_SIZEOF_VOID_P EQUAL 8 AND CMAKE_BUILD_TYPE STREQUAL "Rele
     LABELS bench
     TIMEOUT 900
     RUN_SERIAL ON)  # it builds a project: do not compete with other tests
+  # bench/compile-time's five files compile with this compiler and its table
+  # is printed (one repetition at -O0: the figures are for bench/compile-time
+  # itself to measure, not for a test).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME bench.compile_time_runs
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/compile-time --quick
+              --compilers ${CMAKE_CXX_COMPILER} --levels=-O0)
+    set_tests_properties(bench.compile_time_runs PROPERTIES
+      LABELS bench
+      TIMEOUT 600
+      # The table comes after every file compiled (a failed compile exits first).
+      PASS_REGULAR_EXPRESSION "-O0 \\| [0-9.]+ s \\([0-9.]+x\\) \\| [0-9.]+ s \\(1\\.00x\\) \\|")
+  else()
+    message(FATAL_ERROR "the bench tests need python3 (tools/install-deps installs it)")
+  endif()
 endif()
 
 # The Win64 column of the bench (bench/win64) builds and runs under wine:
