@@ -100,7 +100,7 @@ set_tests_properties(
   build_only.hook_stub_assembled build_only.executable_exports_the_thunk
   build_only.dlls_keep_their_hook_stub_private build_only.tests_not_run
   PROPERTIES LABELS build_only)
-if(TARGET build_only.every_patchable_function_begins_with_its_pad OR _pads)
+if(_pads)
   set_tests_properties(build_only.every_patchable_function_begins_with_its_pad
                        PROPERTIES LABELS build_only)
 endif()

@@ -39,6 +39,18 @@ struct Cursor {
     }
     return v;
   }
+  std::int64_t Sleb() {
+    std::int64_t v = 0;
+    unsigned shift = 0;
+    unsigned char b = 0x80;
+    while ((b & 0x80) && Need(1)) {
+      b = *p++;
+      if (shift < 64) v |= static_cast<std::int64_t>(b & 0x7f) << shift;
+      shift += 7;
+    }
+    if (shift < 64 && (b & 0x40)) v |= -(static_cast<std::int64_t>(1) << shift);
+    return v;
+  }
   void Skip(std::uint64_t n) {
     if (Need(static_cast<std::size_t>(n))) p += n;
   }
@@ -60,33 +72,13 @@ struct Section {
 };
 
 // The debug sections, by name; long names ("/4") are in the COFF string table.
-std::map<std::string, Section> DebugSections(const std::vector<char>& f, std::uint64_t* base) {
+std::map<std::string, Section> DebugSections(const std::vector<char>& f,
+                                             const std::vector<IMAGE_SECTION_HEADER>& sections,
+                                             std::size_t strtab) {
   std::map<std::string, Section> out;
-  std::uint32_t pe;
-  IMAGE_FILE_HEADER fh;
-  if (f.size() < 0x40) return out;
-  std::memcpy(&pe, f.data() + 0x3c, 4);
-  if (pe + 4 + sizeof fh + 32 > f.size()) return out;
-  std::memcpy(&fh, f.data() + pe + 4, sizeof fh);
-  const std::size_t opt = pe + 4 + sizeof fh;
-  std::uint16_t magic;
-  std::memcpy(&magic, f.data() + opt, 2);
-  if (magic == 0x20b) {  // PE32+: 64-bit ImageBase at 24
-    std::memcpy(base, f.data() + opt + 24, 8);
-  } else {  // PE32: 32-bit ImageBase at 28
-    std::uint32_t b32;
-    std::memcpy(&b32, f.data() + opt + 28, 4);
-    *base = b32;
-  }
-  const std::size_t strtab =
-      fh.PointerToSymbolTable ? fh.PointerToSymbolTable + 18u * fh.NumberOfSymbols : 0;
-  const std::size_t headers = opt + fh.SizeOfOptionalHeader;
-  for (std::size_t i = 0; i < fh.NumberOfSections; ++i) {
-    IMAGE_SECTION_HEADER s;
-    if (headers + (i + 1) * sizeof s > f.size()) break;
-    std::memcpy(&s, f.data() + headers + i * sizeof s, sizeof s);
+  for (const IMAGE_SECTION_HEADER& s : sections) {
     std::string name(reinterpret_cast<const char*>(s.Name), strnlen(reinterpret_cast<const char*>(s.Name), 8));
-    if (!name.empty() && name[0] == '/' && strtab) {
+    if (!name.empty() && name[0] == '/') {
       const std::size_t at = strtab + std::strtoul(name.c_str() + 1, nullptr, 10);
       if (at >= f.size()) continue;
       name.assign(f.data() + at, strnlen(f.data() + at, f.size() - at));
@@ -147,25 +139,13 @@ void ReadForm(Cursor& c, std::uint64_t form, std::uint8_t addr_size, std::uint16
   }
 }
 
-std::int64_t Sleb(Cursor& c) {
-  std::int64_t v = 0;
-  unsigned shift = 0;
-  unsigned char b = 0x80;
-  while ((b & 0x80) && c.Need(1)) {
-    b = *c.p++;
-    if (shift < 64) v |= static_cast<std::int64_t>(b & 0x7f) << shift;
-    shift += 7;
-  }
-  if (shift < 64 && (b & 0x40)) v |= -(static_cast<std::int64_t>(1) << shift);
-  return v;
-}
-
 }  // namespace
 
-std::vector<DwarfUnit> ReadDwarfUnits(const std::vector<char>& image, std::uint64_t* image_base) {
+std::vector<DwarfUnit> ReadDwarfUnits(const std::vector<char>& image,
+                                      const std::vector<IMAGE_SECTION_HEADER>& sections,
+                                      std::size_t strtab) {
   std::vector<DwarfUnit> out;
-  *image_base = 0;
-  const auto secs = DebugSections(image, image_base);
+  const auto secs = DebugSections(image, sections, strtab);
   auto info_it = secs.find(".debug_info");
   auto abbrev_it = secs.find(".debug_abbrev");
   if (info_it == secs.end() || abbrev_it == secs.end()) return out;
@@ -204,7 +184,7 @@ std::vector<DwarfUnit> ReadDwarfUnits(const std::vector<char>& image, std::uint6
       }
       for (;;) {  // skip this abbreviation's attribute specs
         const std::uint64_t at = a.Uleb(), form = a.Uleb();
-        if (form == 0x21) Sleb(a);
+        if (form == 0x21) a.Sleb();
         if ((at == 0 && form == 0) || !a.ok) break;
       }
     }
@@ -214,7 +194,7 @@ std::vector<DwarfUnit> ReadDwarfUnits(const std::vector<char>& image, std::uint6
     bool have_low = false, have_high = false, high_is_addr = false;
     for (;;) {
       const std::uint64_t at = a.Uleb(), form = a.Uleb();
-      const std::int64_t implicit = form == 0x21 ? Sleb(a) : 0;
+      const std::int64_t implicit = form == 0x21 ? a.Sleb() : 0;
       if ((at == 0 && form == 0) || !a.ok || !c.ok) break;
       std::uint64_t num = 0;
       std::string str;

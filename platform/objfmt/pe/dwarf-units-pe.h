@@ -5,6 +5,8 @@
 #ifndef MOCKITNOW_PLATFORM_OBJFMT_PE_DWARF_UNITS_PE_H_
 #define MOCKITNOW_PLATFORM_OBJFMT_PE_DWARF_UNITS_PE_H_
 
+#include <windows.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,11 +19,14 @@ struct DwarfUnit {
   std::string name;                 // DW_AT_name: the file as given to the compiler
 };
 
-// The units of `image` (the whole file) that give one contiguous range
-// (DW_AT_low_pc and DW_AT_high_pc; a unit described by DW_AT_ranges is left
-// out), and its ImageBase, to relate their addresses to where it is loaded.
-// Empty if it has no .debug_info (built without -g, or stripped).
-std::vector<DwarfUnit> ReadDwarfUnits(const std::vector<char>& image, std::uint64_t* image_base);
+// The units of `image` (the whole file, with its section headers and the
+// offset of its COFF string table, where long section names are) that give
+// one contiguous range (DW_AT_low_pc and DW_AT_high_pc; a unit described by
+// DW_AT_ranges is left out). Empty if it has no .debug_info (built without
+// -g, or stripped).
+std::vector<DwarfUnit> ReadDwarfUnits(const std::vector<char>& image,
+                                      const std::vector<IMAGE_SECTION_HEADER>& sections,
+                                      std::size_t strtab);
 
 }  // namespace internal
 }  // namespace MockItNow

@@ -65,10 +65,9 @@ void Undecorate(std::string* name) {
     return;
   }
   if (!k32 || name->empty() || ((*name)[0] != '_' && (*name)[0] != '@')) return;
-  const bool sized = (*name)[0] == '@' || name->find('@') != std::string::npos;
   name->erase(0, 1);
   const std::size_t at = name->rfind('@');
-  if (sized && at != std::string::npos && DigitsFrom(*name, at + 1)) name->erase(at);
+  if (at != std::string::npos && DigitsFrom(*name, at + 1)) name->erase(at);
 }
 
 template <typename T>
@@ -109,17 +108,18 @@ std::string SymbolName(const std::vector<char>& f, std::size_t sym, std::size_t 
 // Gives the symbols whose `.file` name was cut (cut[file]) the name of the
 // compile unit holding them, from the image's DWARF; those the debug
 // information does not cover keep the cut name.
-void NameCutFiles(const std::vector<char>& f, std::uintptr_t base, const std::vector<bool>& cut,
+// `link_bias`: what turns a loaded address into the link-time one DWARF uses.
+void NameCutFiles(const std::vector<char>& f, const std::vector<IMAGE_SECTION_HEADER>& sec,
+                  std::size_t strtab, std::uintptr_t link_bias, const std::vector<bool>& cut,
                   ObjectSymbols* out) {
-  std::uint64_t image_base = 0;
-  std::vector<DwarfUnit> units = ReadDwarfUnits(f, &image_base);
+  std::vector<DwarfUnit> units = ReadDwarfUnits(f, sec, strtab);
   if (units.empty()) return;
   std::sort(units.begin(), units.end(),
             [](const DwarfUnit& a, const DwarfUnit& b) { return a.low < b.low; });
   std::map<std::string, int> index;
   for (Sym& s : out->syms) {
     if (s.file < 0 || !cut[static_cast<std::size_t>(s.file)]) continue;
-    const std::uint64_t at = s.address - base + image_base;  // the link-time address
+    const std::uint64_t at = s.address + link_bias;
     auto u = std::upper_bound(units.begin(), units.end(), at,
                               [](std::uint64_t a, const DwarfUnit& x) { return a < x.low; });
     if (u == units.begin() || at >= (--u)->high) continue;
@@ -183,7 +183,10 @@ void ReadSymbols(const std::string& path, std::uintptr_t base, ObjectSymbols* ou
   }
   std::sort(out->syms.begin(), out->syms.end(),
             [](const Sym& a, const Sym& b) { return a.address < b.address; });
-  if (std::find(cut.begin(), cut.end(), true) != cut.end()) NameCutFiles(f, base, cut, out);
+  IMAGE_OPTIONAL_HEADER opt;  // this process's format: PE32+ on x86-64, PE32 on x86
+  if (std::find(cut.begin(), cut.end(), true) != cut.end() &&
+      ReadAt(f, pe + 4 + sizeof fh, &opt))
+    NameCutFiles(f, sec, strtab, static_cast<std::uintptr_t>(opt.ImageBase) - base, cut, out);
   for (const Sym& s : out->syms) {
     const std::size_t dot = s.name.find('.');
     if (s.code && dot != std::string::npos && IsCloneSuffix(s.name.substr(dot)))
