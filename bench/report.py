@@ -51,12 +51,15 @@ SECOND = {
     # The inlining policy's price: the same hook with and without it.
     "BM_Workload/idle_default_policy": ["BM_Workload/idle"],
     "BM_Workload/patchable_default_policy": ["BM_Workload/patchable"],
+    # A mocked call under four callers against the same chain unmocked.
+    "BM_MockedReturnDeep": ["BM_PlainDeep", "BM_MockedReturn"],
 }
 
 ORDER = [
     "BM_Plain", "BM_IdlePatchable", "BM_Idle", "BM_ActiveUnmocked",
     "BM_ActiveUnmocked_1reg", "BM_Virtual", "BM_MockedReturn", "BM_ReplayStrict",
-    "BM_ReplayIgnoreArgs", "BM_Spy", "BM_MockedReturnFast", "BM_HippoMocksFree",
+    "BM_ReplayIgnoreArgs", "BM_Spy", "BM_MockedReturnFast", "BM_PlainDeep",
+    "BM_MockedReturnDeep", "BM_HippoMocksFree",
     "BM_HippoMocksInterface", "BM_Trompeloeil", "BM_GMockNiceOnCall", "BM_GMock",
 ]
 

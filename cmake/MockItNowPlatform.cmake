@@ -70,6 +70,11 @@ file(GLOB MOCKITNOW_PLATFORM_SOURCES CONFIGURE_DEPENDS
 list(APPEND MOCKITNOW_PLATFORM_SOURCES
   ${_mockitnow_platform}/objfmt/${MOCKITNOW_OBJFMT}/symbols-${MOCKITNOW_OBJFMT}.cpp
   ${_mockitnow_platform}/os/${MOCKITNOW_OS}/memory-${MOCKITNOW_OS}.cpp)
+# Where an OS keeps MockItNow's per-thread state itself (Windows: a TLS slot,
+# internal/thread_state.h says why); elsewhere it is a C++ thread_local.
+file(GLOB _mockitnow_thread_state CONFIGURE_DEPENDS
+  ${_mockitnow_platform}/os/${MOCKITNOW_OS}/thread-state-${MOCKITNOW_OS}.cpp)
+list(APPEND MOCKITNOW_PLATFORM_SOURCES ${_mockitnow_thread_state})
 # MockItNow::Hook: what an instrumented shared library links where its hook
 # calls cannot be bound to the executable's thunk at run time (PE: a DLL's
 # calls are bound when it is linked). ELF needs none (the dynamic linker

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "cut/dll.h"
 #include "pad_support.h"
@@ -137,6 +138,32 @@ TEST(Dll, CallsInsideTheDllAreMocked) {
     EXPECT_EQ(Dll::SumOfSquares(4), 20);
     EXPECT_EQ(Dll::NamePlusBang(1), "mocked!");
   }
+}
+
+// MockItNow's per-thread state is in a Windows TLS slot
+// (platform/os/windows/thread-state-windows.cpp), made at a thread's first
+// call into MockItNow: neither that nor any later mocked call may change the
+// thread's last-error value, which the code around a call may be about to read.
+TEST(Dll, MockedCallsOnANewThreadKeepItsLastError) {
+  MockItNow::Mocker mocker;
+  mocker.InterceptAllThreads(true);
+  REGISTER(Dll::Square).DefaultReturn(5);
+  DWORD first = 0, later = 0;
+  int a = 0, b = 0;
+  std::thread t([&] {
+    SetLastError(1234);
+    a = Dll::Square(2);  // this thread's first call into MockItNow
+    first = GetLastError();
+    SetLastError(4321);
+    b = Dll::SumOfSquares(2);  // two more, from inside the DLL
+    later = GetLastError();
+  });
+  t.join();
+  EXPECT_EQ(a, 5);
+  EXPECT_EQ(first, 1234u);
+  EXPECT_EQ(b, 10);
+  EXPECT_EQ(later, 4321u);
+  EXPECT_EQ(mocker.CallCount(&Dll::Square), 3u);
 }
 
 TEST(Dll, CallThroughRunsTheDllsBody) {

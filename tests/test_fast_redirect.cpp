@@ -114,6 +114,76 @@ TEST(FastRedirect, FloatingPointArgumentsReachAnInvokedCallable) {
   EXPECT_EQ(seen_b, 1e300);
 }
 
+TEST(FastRedirect, CallThroughKeepsFloatingPointArguments) {
+  // Scale passes both arguments in xmm0/xmm1: its stub saves the vector
+  // registers, so the real body reached through the trampoline sees them.
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Scale).DefaultCallOriginal();
+  EXPECT_EQ(Fast::Scale(0.5, 1e300), 0.5e300);
+  EXPECT_EQ(Fast::Scale(-3.0, 0.25), -0.75);
+  EXPECT_EQ(mocker.CallCount(&Fast::Scale), 2u);
+}
+
+#if defined(__x86_64__) || defined(_M_X64)
+extern "C" const unsigned char mockitnow_fast_stubs[];
+extern "C" unsigned char mockitnow_fast_novec[];
+
+// Which signatures the fast entry treats as passing nothing in vector
+// registers (it then saves and restores only the integer ones): the flag
+// the registration gives the function's stub slot, and the rule behind it.
+TEST(FastRedirect, OnlySignaturesWithoutVectorArgumentsSkipTheVectorSave) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultReturn(1);
+  REGISTER(Fast::Scale).DefaultReturn(1.0);
+  auto slot_of = [](const void* fn) {
+    const PadForm form = FormOf(Pad(fn));
+    EXPECT_EQ(form.opcode, 0xe9);
+    return static_cast<std::size_t>(form.to - mockitnow_fast_stubs) / 16;
+  };
+  EXPECT_EQ(mockitnow_fast_novec[slot_of(reinterpret_cast<const void*>(&Fast::Triple))], 1)
+      << "int(int): integer registers only";
+  EXPECT_EQ(mockitnow_fast_novec[slot_of(reinterpret_cast<const void*>(&Fast::Scale))], 0)
+      << "double(double, double): its arguments are in xmm0 and xmm1";
+  EXPECT_EQ(Fast::Triple(0), 1);
+  EXPECT_EQ(Fast::Scale(0, 0), 1.0);
+}
+#endif
+
+namespace {
+struct TwoFloats { float x, y; };            // passed in one xmm register
+struct Big { long long v[9]; };              // 72 bytes: passed in memory
+struct NonTrivial { ~NonTrivial() {} int v; };  // passed by address
+enum class Color { kRed };
+struct Incomplete;  // an opaque handle's type
+}  // namespace
+
+TEST(FastRedirect, VectorArgumentRuleByParameterType) {
+  using MockItNow::internal::MayUseVectorRegister;
+  EXPECT_FALSE(MayUseVectorRegister<int>());
+  EXPECT_FALSE(MayUseVectorRegister<unsigned long long>());
+  EXPECT_FALSE(MayUseVectorRegister<const char*>());
+  EXPECT_FALSE(MayUseVectorRegister<const std::vector<double>&>());
+  EXPECT_FALSE(MayUseVectorRegister<double&>());
+  EXPECT_FALSE(MayUseVectorRegister<const Incomplete&>());
+  EXPECT_FALSE(MayUseVectorRegister<Incomplete*>());
+  EXPECT_FALSE(MayUseVectorRegister<Color>());
+  EXPECT_FALSE(MayUseVectorRegister<std::nullptr_t>());
+  EXPECT_FALSE(MayUseVectorRegister<Big>());
+  EXPECT_FALSE(MayUseVectorRegister<NonTrivial>());
+  EXPECT_FALSE(MayUseVectorRegister<std::vector<double>>());  // by address
+  EXPECT_TRUE(MayUseVectorRegister<double>());
+  EXPECT_TRUE(MayUseVectorRegister<float>());
+  EXPECT_TRUE(MayUseVectorRegister<long double>());
+  EXPECT_TRUE(MayUseVectorRegister<TwoFloats>());
+  typedef float V4 __attribute__((vector_size(16)));
+  EXPECT_TRUE(MayUseVectorRegister<V4>());
+  EXPECT_FALSE(MockItNow::internal::MayUseVectorRegisters(static_cast<int (*)(int, const char*)>(nullptr)));
+  EXPECT_TRUE(MockItNow::internal::MayUseVectorRegisters(static_cast<int (*)(int, float)>(nullptr)));
+  EXPECT_FALSE(MockItNow::internal::MayUseVectorRegisters(static_cast<void (*)()>(nullptr)));
+}
+
 TEST(FastRedirect, ExceptionsThrownByTheMockReachTheCaller) {
   MockItNow::Mocker mocker;
   mocker.SetFastRedirect(true);
@@ -200,7 +270,9 @@ TEST(FastRedirect, APadArmedOrdinarilyStaysACall) {
 TEST(FastRedirect, RegisterAndEndWhileFourThreadsCall) {
   const unsigned char* pad = PadOf(&Fast::Triple);
   std::atomic<bool> stop{false};
-  std::atomic<long> real{0}, wrong{0};
+  // 64 bits: the other threads make billions of calls on a fast machine, and
+  // long has 32 on Windows.
+  std::atomic<long long> real{0}, wrong{0};
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) {
     threads.emplace_back([&, t] {

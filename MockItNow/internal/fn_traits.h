@@ -87,7 +87,7 @@ struct ConvFn;
 
 // ConvEntry<C, Core, R, P...>::Call: the entry point the thunk jumps to, with
 // convention C; a CRTP base of the trampoline `Core`, which provides
-// `TakeCurrent()` and `Handle(ThreadState::Handoff, P&...)`. By reference: no
+// `TakeCurrent()` and `Handle(reg, pin, P&...)`. By reference: no
 // argument is copied on the way in.
 template <CallConv C, class Core, class R, class... P>
 struct ConvEntry;
@@ -111,7 +111,8 @@ struct ConvEntry;
   template <class Core, class R, class... P>                                 \
   struct ConvEntry<CallConv::NAME, Core, R, P...> {                          \
     static R ATTR MOCKITNOW_ENTRY_ALIGN_ Call(P... p) {                      \
-      return Core::Handle(Core::TakeCurrent(), p...);                        \
+      const auto h = Core::TakeCurrent();                                    \
+      return Core::Handle(h.reg, h.pin, p...);                               \
     }                                                                        \
   };
 MOCKITNOW_CALLCONV_DEFS_(kDefault, )
@@ -205,6 +206,40 @@ constexpr std::size_t VectorBytes() {
     return sizeof(U);
   }
 }
+// Whether a parameter of type T can arrive in a vector register (x86-64:
+// floating point, GCC vector types, and any aggregate small enough to be
+// passed in registers, since it may hold floats). Only integers, pointers,
+// enums, references and classes passed by invisible reference surely
+// cannot: for such signatures the fast redirect's entry leaves the vector
+// registers alone (a dead register at a call costs nothing to lose).
+template <class T>
+constexpr bool MayUseVectorRegister() {
+  using U = std::remove_cv_t<T>;
+  // (references first and alone: sizeof would need the referred type complete)
+  if constexpr (std::is_reference_v<T>) {
+    return false;
+  } else if constexpr (std::is_pointer_v<U> || std::is_enum_v<U> ||
+                       std::is_member_pointer_v<U> || std::is_null_pointer_v<U> ||
+                       (std::is_integral_v<U> && sizeof(U) <= 8)) {
+    return false;
+  } else if constexpr (std::is_class_v<U> || std::is_union_v<U>) {
+    // Itanium C++ ABI: a class non-trivial for the purposes of calls is
+    // passed by address (as Trampoline::SpecOf); one of more than 64 bytes
+    // is passed in memory.
+    constexpr bool by_address =
+        !std::is_trivially_destructible_v<U> ||
+        !(std::is_trivially_copy_constructible_v<U> ||
+          std::is_trivially_move_constructible_v<U>);
+    return !by_address && sizeof(U) <= 64;
+  } else {
+    return true;  // floating point, vector, complex, 128-bit integers: maybe
+  }
+}
+template <class R, class... A>
+constexpr bool MayUseVectorRegisters(R (*)(A...)) {
+  return (false || ... || MayUseVectorRegister<A>());
+}
+
 template <class R, class... A>
 constexpr std::size_t MaxVectorBytes(R (*)(A...)) {
   std::size_t m = VectorBytes<R>();

@@ -88,6 +88,7 @@ struct Registration {
   std::string text;                    // as written in REGISTER: "inv::Reserve"
   const std::type_info* signature = nullptr;
   bool is_noexcept = false;
+  bool vector_args = true;             // SignatureInfo::vector_args
   Session* session = nullptr;
   SourceLoc loc;
   unsigned calls = 0;                  // calls seen while registered
@@ -237,6 +238,9 @@ struct SignatureInfo {
   // Bytes of the widest GCC vector type (__m128, __m256d, __m512 ...)
   // passed or returned by value; 0 if none.
   std::size_t max_vector_size;
+  // Some parameter may arrive in a vector register (MayUseVectorRegister):
+  // false lets the fast redirect's entry skip saving them.
+  bool vector_args;
   // The convention passes arguments in registers (i386 regparm, fastcall,
   // thiscall), so a hook that runs after the prologue cannot read them.
   bool register_args;

@@ -8,9 +8,12 @@
 //      byte `mockitnow_active`, return. Slow path: save every argument
 //      register (and vector state sized by `mockitnow_vector_mode`), call
 //      `mockitnow_dispatch(site)`, restore every register exactly, then
-//      either return into the body (dispatch returned null) or drop the return
-//      address into the body and jump to the returned typed target, so the
-//      target sees the caller's arguments exactly as the caller placed them.
+//      either return into the body (dispatch returned null) or reach the
+//      returned typed target with the stack as at the function's entry, so
+//      the target sees the caller's arguments exactly as the caller placed
+//      them. Reach it by a `ret` (to the target, or to a landing that jumps
+//      there), not by dropping the return address and jumping: only a `ret`
+//      keeps the CPU's return-address predictor paired with the hook's call.
 //   2. `PlatformInit()`: choose the vector save width once (CPUID/XGETBV).
 //   3. `DecodeEntry()`: from a function's address find the hook call at its
 //      entry and the address right after it (the "site" the thunk sees as its

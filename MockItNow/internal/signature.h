@@ -52,6 +52,8 @@ SignatureInfo MakeSignatureInfo() {
   }
   info.max_vector_size =
       MaxVectorBytes(static_cast<typename Tr::UserSig*>(nullptr));
+  info.vector_args =
+      MayUseVectorRegisters(static_cast<typename Tr::UserSig*>(nullptr));
   info.register_args = (Tr::kArity > 0 || Tr::kMember) &&
                        (CC == CallConv::kRegparm1 || CC == CallConv::kRegparm2 ||
                         CC == CallConv::kRegparm3 || CC == CallConv::kFastcall ||

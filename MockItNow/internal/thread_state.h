@@ -43,12 +43,21 @@ struct ThreadState {
   // innermost; its own calls into its clones are not a bypass.
   const Registration* running = nullptr;
 };
+#if defined(_WIN32)
+// mingw-w64 has only emulated thread_local (gcc, and clang built to match
+// its libstdc++): each access is a call into winpthreads, about 16 ns. The
+// Windows port keeps this state in a TLS slot instead and reads it straight
+// from the thread environment block (platform/os/windows/thread-state-windows.cpp).
+ThreadState& ThisThreadFromOs();
+inline ThreadState& ThisThread() { return ThisThreadFromOs(); }
+#else
 // Inline so trampolines reach it without a call: constant-initialised and
 // trivially destructible, so no guard and no TLS wrapper function.
 inline ThreadState& ThisThread() {
   static thread_local ThreadState state;
   return state;
 }
+#endif
 
 // Reserve, then write; read, then release: a signal between any two steps
 // finds the stack consistent, its own call using the entries above. The
@@ -70,7 +79,13 @@ inline bool PushHandoff(ThreadState& ts, Registration* reg, Registration* pin) {
 inline ThreadState::Handoff PopHandoff(ThreadState& ts) {
   const unsigned d = ts.handoff_depth;
   if (d == 0) return {};
-  ThreadState::Handoff h = ts.handoff[d - 1];
+  // Two loads, as PushHandoff's two stores: one 16-byte load of two 8-byte
+  // stores just made cannot be forwarded from the store buffer, and waits
+  // for them to reach the cache (most of a mocked call's cost once).
+  ThreadState::Handoff h;
+  h.reg = ts.handoff[d - 1].reg;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  h.pin = ts.handoff[d - 1].pin;
   std::atomic_signal_fence(std::memory_order_seq_cst);
   ts.handoff_depth = d - 1;
   return h;

@@ -27,9 +27,11 @@ struct Trampoline : ConvEntry<C, Trampoline<C, IsMember, R, P...>, R, P...> {
 
   static ThreadState::Handoff TakeCurrent() { return PopHandoff(ThisThread()); }
 
-  static R Handle(ThreadState::Handoff h, std::remove_reference_t<P>&... p) {
-    Registration* reg = h.reg;
-    PinScope pin(h.pin);  // a call from another thread: held to the end
+  // The hand-off comes as two pointers, not the struct: gcc builds a
+  // struct argument in a vector register and stores it to the stack first.
+  static R Handle(Registration* reg, Registration* pin_reg,
+                  std::remove_reference_t<P>&... p) {
+    PinScope pin(pin_reg);  // a call from another thread: held to the end
     GuardScope guard;
     typename Expectation::ArgsRef args(p...);
     Session* s = reg->session;

@@ -298,6 +298,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   reg->text = what;
   reg->signature = sig.signature;
   reg->is_noexcept = sig.is_noexcept;
+  reg->vector_args = sig.vector_args;
   reg->backend_ends = sig.backend_ends;
   reg->session = this;
   reg->loc = {file, line};

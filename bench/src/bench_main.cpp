@@ -116,6 +116,41 @@ void BM_MockedReturnFast(benchmark::State& state) {
 }
 BENCHMARK(BM_MockedReturnFast);
 
+// Extra: the mocked call at the bottom of a chain of four (uninstrumented,
+// out-of-line) callers, each of which returns after it. A redirect that left
+// the hook's call unpaired would have every one of those returns predicted
+// one entry off; BM_MockedReturnDeep - BM_MockedReturn is what the chain
+// adds to the call, BM_PlainDeep the chain over the real, uninstrumented
+// subject.
+template <int (*F)(int)>
+__attribute__((noinline)) int Caller(int x) {
+  int r = F(x);
+  benchmark::DoNotOptimize(r);  // no tail call: this caller returns itself
+  return r;
+}
+template <int (*F)(int)>
+constexpr int (*kFourCallers)(int) = &Caller<&Caller<&Caller<&Caller<F>>>>;
+
+void BM_MockedReturnDeep(benchmark::State& state) {
+  MockItNow::Mocker mocker;
+  mocker.Register(&Subject_mocked, "Subject_mocked").DefaultReturn(42);
+  int x = kFourCallers<&Subject_mocked>(1);
+  for (auto _ : state) {
+    x = kFourCallers<&Subject_mocked>(x);
+    benchmark::DoNotOptimize(x);
+  }
+  if (x != 42) state.SkipWithError("the mock did not return 42");
+}
+BENCHMARK(BM_MockedReturnDeep);
+void BM_PlainDeep(benchmark::State& state) {
+  int x = 1;
+  for (auto _ : state) {
+    x = kFourCallers<&Subject_plain>(x);
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_PlainDeep);
+
 // Counts what the Mockers report (and prints it): a benchmark whose replay
 // failed measured something else.
 struct CountFailures : MockItNow::Reporter {

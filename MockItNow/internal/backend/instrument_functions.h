@@ -158,9 +158,9 @@ struct InstrumentFunctionsEnds {
       ptr[i] = copied ? bytes + (p - from.bytes) : p;
     }
     (void)ptr;  // unused for a function without parameters
-    const ThreadState::Handoff handoff{reg, TakePin()};
+    Registration* const pin = TakePin();
     ThisThread().guard = false;  // taken (see Finish)
-    return Tramp::Handle(handoff, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
+    return Tramp::Handle(reg, pin, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
   }
 
   // The bytes the hook copies into ArgsCall::bytes: every kValue parameter

@@ -14,6 +14,7 @@
  * Saved block (64-byte aligned, 640 bytes), offsets used below:
  *     0..63   rdi rsi rdx rcx r8 r9 rax r10
  *    64       the dispatcher's answer
+ *    72       (fast entry) 1 if the vector registers were not saved
  *   128..639  vector registers 0-7, one 64-byte slot each
  */
 #define SAVE_SIZE 640
@@ -37,8 +38,20 @@
 
 /* SAVE_ARGS: store every argument register into the saved block at (%rsp)
  * (64-byte aligned, SAVE_SIZE bytes); RESTORE_ARGS: load them all back, bit
- * for bit. Shared by __fentry__'s slow path and the fast redirect's entry. */
+ * for bit. Each is its integer half then its vector half (SAVE_GPRS,
+ * SAVE_VECS; RESTORE_VECS, RESTORE_GPRS): the fast redirect's entry skips
+ * the vector half for a signature that passes nothing in vector registers. */
         .macro  SAVE_ARGS
+        SAVE_GPRS
+        SAVE_VECS
+        .endm
+
+        .macro  RESTORE_ARGS
+        RESTORE_VECS
+        RESTORE_GPRS
+        .endm
+
+        .macro  SAVE_GPRS
         movq    %rdi, 0(%rsp)                /* 1st integer argument          */
         movq    %rsi, 8(%rsp)                /* 2nd integer argument          */
         movq    %rdx, 16(%rsp)               /* 3rd (also 2nd return reg)     */
@@ -47,6 +60,9 @@
         movq    %r9, 40(%rsp)                /* 6th integer argument          */
         movq    %rax, 48(%rsp)               /* varargs vector count          */
         movq    %r10, 56(%rsp)               /* static chain (nested funcs)   */
+        .endm
+
+        .macro  SAVE_VECS
         cmpb    $1, mockitnow_vector_mode(%rip) /* which vector width?        */
         ja      .Lsave_zmm\@                   /* 2: AVX-512                    */
         je      .Lsave_ymm\@                   /* 1: AVX                        */
@@ -60,9 +76,15 @@
 .Lcall\@:
         .endm
 
-/* ENTER_AND_SAVE: at a function's entry state (CFA = rsp + 8), build an rbp
- * frame the unwinder follows, align it and SAVE_ARGS into the block. */
+/* ENTER: at a function's entry state (CFA = rsp + 8), build an rbp frame
+ * the unwinder follows and make room for the saved block, aligned.
+ * ENTER_AND_SAVE: ENTER, then SAVE_ARGS into the block. */
         .macro  ENTER_AND_SAVE
+        ENTER
+        SAVE_ARGS
+        .endm
+
+        .macro  ENTER
         pushq   %rbp                         /* frame for the unwinder        */
         .cfi_adjust_cfa_offset 8
         .cfi_rel_offset %rbp, 0
@@ -70,10 +92,9 @@
         .cfi_def_cfa_register %rbp
         andq    $-64, %rsp                   /* align for aligned vector moves*/
         subq    $SAVE_SIZE, %rsp             /* room for the saved block      */
-        SAVE_ARGS
         .endm
 
-        .macro  RESTORE_ARGS
+        .macro  RESTORE_VECS
         cmpb    $1, mockitnow_vector_mode(%rip) /* restore the same width     */
         ja      .Lload_zmm\@
         je      .Lload_ymm\@
@@ -85,6 +106,9 @@
 .Lload_zmm\@:
         VEC_LOAD vmovaps, z                  /* AVX-512: zmm0..zmm7 back      */
 .Lgprs\@:
+        .endm
+
+        .macro  RESTORE_GPRS
         movq    0(%rsp), %rdi                /* integer arguments back        */
         movq    8(%rsp), %rsi
         movq    16(%rsp), %rdx
@@ -134,15 +158,37 @@ __fentry__:
         .cfi_def_cfa %rsp, 8
         ret                                  /* continue into the real body   */
 .Lredirect:
+        /* Return, not jump: the `call __fentry__` pushed the site on the
+         * CPU's return-address predictor, and only a `ret` takes it off.
+         * Jumping to the mock would leave it there, so the mock's `ret`
+         * and every later return of the caller's chain would be predicted
+         * one entry off. Returning into mockitnow_redirect_landing instead
+         * costs this one `ret` its prediction and keeps the rest in step. */
         .cfi_restore_state
         leave                                /* rsp -> return into the body   */
         .cfi_def_cfa %rsp, 8
-        addq    $8, %rsp                     /* drop it: rsp as at fn entry   */
-        /* CFA stays rsp+8: from here we unwind as if the caller had called
-         * the thunk directly, which is what the jump makes true. */
+        pushq   %r11                         /* the target, for a moment      */
+        .cfi_adjust_cfa_offset 8
+        leaq    mockitnow_redirect_landing(%rip), %r11
+        movq    %r11, 8(%rsp)                /* return there, not to the body */
+        popq    %r11                         /* the target back in r11        */
+        .cfi_adjust_cfa_offset -8
+        ret                                  /* to the landing: rsp as at fn  */
+        .cfi_endproc                         /* entry, the caller's address   */
+        .size   __fentry__, .-__fentry__     /* on top                        */
+
+/* Where a redirected call lands (above): the stack is the mocked function's
+ * entry state, the caller's return address on top, every argument register
+ * restored, r11 = the typed mock. */
+        .globl  mockitnow_redirect_landing
+        .hidden mockitnow_redirect_landing
+        .type   mockitnow_redirect_landing, @function
+        .p2align 4
+mockitnow_redirect_landing:
+        .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
         jmp     *%r11                        /* tail-jump to the typed mock   */
         .cfi_endproc
-        .size   __fentry__, .-__fentry__
+        .size   mockitnow_redirect_landing, .-mockitnow_redirect_landing
 
 
 /* The fast redirect (Mocker::SetFastRedirect, PATCHABLE pads only): while a
@@ -179,18 +225,35 @@ mockitnow_fast_stubs:
  * mockitnow_fast_dispatch(k) where to go (the mock's trampoline, or
  * the function's site = the real body just after the pad), restores them
  * bit for bit and tail-jumps there with the caller's return address on top
- * of the stack, untouched. */
+ * of the stack, untouched. When mockitnow_fast_novec[k] says the slot's
+ * function takes nothing in vector registers, those are neither saved nor
+ * restored: at a call they hold nothing the function may read, and the
+ * 8 x 64-byte save and load are most of this path's cost. The choice made
+ * at entry is kept in the block (offset 72), so the restore matches it even
+ * if the flag changes meanwhile. */
         .globl  mockitnow_fast_entry
         .hidden mockitnow_fast_entry
         .type   mockitnow_fast_entry, @function
         .p2align 4
 mockitnow_fast_entry:
         .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
-        ENTER_AND_SAVE
+        ENTER                                /* rbp frame, aligned block      */
+        SAVE_GPRS                            /* rax is saved: free from here  */
+        leaq    mockitnow_fast_novec(%rip), %rax /* per-slot flags            */
+        movzbl  (%rax,%r11), %eax            /* 1: no vector arguments        */
+        movq    %rax, 72(%rsp)               /* keep the choice for restoring */
+        testl   %eax, %eax                   /* vector arguments possible?    */
+        jnz     .Lfast_novec_save            /* no: leave the vector regs be  */
+        SAVE_VECS                            /* yes: save them all            */
+.Lfast_novec_save:
         movl    %r11d, %edi                  /* the argument: the slot index  */
         call    mockitnow_fast_dispatch      /* C++: the address to go to     */
         movq    %rax, 64(%rsp)               /* keep the answer               */
-        RESTORE_ARGS
+        cmpq    $0, 72(%rsp)                 /* were the vector regs saved?   */
+        jne     .Lfast_novec_load            /* no: nothing to load back      */
+        RESTORE_VECS                         /* yes: all of them, bit for bit */
+.Lfast_novec_load:
+        RESTORE_GPRS                         /* integer arguments, rax, r10   */
         movq    64(%rsp), %r11               /* r11: scratch, never an arg    */
         leave                                /* rsp -> return into the caller */
         .cfi_def_cfa %rsp, 8

@@ -138,9 +138,25 @@ mockitnow_penter_slow:
         jnz     .Lredirect
         ret                                  /* continue into the real body   */
 .Lredirect:
-        addq    $8, %rsp                     /* drop the site: rsp as at entry*/
-        jmp     *%r11                        /* tail-jump to the typed mock   */
+        /* Return, not jump: only a `ret` takes the site that `call _penter`
+         * pushed off the CPU's return-address predictor, so returning into
+         * mockitnow_redirect_landing keeps the mock's `ret` and the
+         * caller's later returns predicted (a jump would leave them all one
+         * entry off). r11 (the target) is parked on the stack meanwhile. */
+        pushq   %r11                         /* the target, for a moment      */
+        leaq    mockitnow_redirect_landing(%rip), %r11
+        movq    %r11, 8(%rsp)                /* return there, not to the body */
+        popq    %r11                         /* the target back in r11        */
+        ret                                  /* rsp as at the function's entry*/
         .seh_endproc
+
+/* Where a redirected call lands: the mocked function's entry state (the
+ * caller's return address on top, every argument register restored), r11
+ * the typed mock. A leaf without a frame: no unwind information needed. */
+        .def    mockitnow_redirect_landing; .scl 3; .type 32; .endef
+        .p2align 4
+mockitnow_redirect_landing:
+        jmp     *%r11                        /* tail-jump to the typed mock   */
 
 /* The fast redirect (Mocker::SetFastRedirect, PATCHABLE pads only): while a
  * registration opted in, its pad holds `jmp mockitnow_fast_stubs + 16*k`

@@ -41,8 +41,19 @@
 #include <string>
 #include <vector>
 
+#include "MockItNow/internal/model.h"
 #include "MockItNow/internal/platform.h"
 #include "platform/isa/x86/code-x86.h"
+
+// Per fast stub: 1 when the function its slot is bound to has no parameter
+// that can arrive in a vector register (SignatureInfo::vector_args), so the
+// x86-64 System V fast entry saves and restores only the integer argument
+// registers. 0, the safe default, saves everything. It describes the slot's
+// function, which a slot keeps for good, so it is set at every bind and
+// never reset. (The Win64 entry saves everything and does not read it.)
+extern "C" {
+__attribute__((visibility("hidden"))) unsigned char mockitnow_fast_novec[256] = {};
+}
 
 namespace MockItNow {
 namespace internal {
@@ -63,6 +74,7 @@ struct Patch {
 // was sent to stub k an instant before the pad changed back still finds
 // that function's site there, never another function's.
 constexpr int kFastStubs = 256;  // MOCKITNOW_FAST_STUBS in the .S
+static_assert(sizeof mockitnow_fast_novec == kFastStubs, "one flag per stub");
 FastSlot g_fast_slots[kFastStubs];
 #if defined(__x86_64__)  // i386 has no stubs: ArmPadFast arms the ordinary way
 int g_fast_bound = 0;                             // slots bound so far
@@ -282,6 +294,8 @@ void BindFast(const unsigned char* pad, Registration* reg, Session* owner) {
   if (it == Patches().end() || it->second.fast_slot < 0) return;
   FastSlot& slot = g_fast_slots[it->second.fast_slot];
   if (slot.owner.load(std::memory_order_relaxed)) return;  // one owner at a time
+  __atomic_store_n(&mockitnow_fast_novec[it->second.fast_slot],
+                   reg->vector_args ? 0 : 1, __ATOMIC_RELAXED);
   slot.reg.store(reg, std::memory_order_relaxed);
   slot.owner.store(owner, std::memory_order_release);  // reg is visible with it
 }
