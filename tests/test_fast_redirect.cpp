@@ -332,3 +332,200 @@ TEST(FastRedirect, AnotherMockerRegistersAFastArmedFunction) {
   EXPECT_EQ(Fast::Triple(1), 42);
   EXPECT_EQ(mocker.CallCount(&Fast::Triple), 1u);
 }
+
+// ---- Answers in place: a constant DefaultReturn given by the fast entry ----
+// On x86-64 System V the fast entry answers a function whose only behaviour
+// is a constant DefaultReturn itself (src/dispatch.cpp, mockitnow_fast_answer):
+// the first call of the Mocker's thread goes the ordinary way and puts the
+// answer in place, later ones never enter C++. Everything the trampoline
+// would have done must still hold: the value, widened as the return type
+// is; the call counts; every change of behaviour; calls made inside
+// MockItNow running for real; RECORD recording.
+namespace {
+#if defined(__x86_64__) && !defined(_WIN32)
+struct FastAnswer {  // src/dispatch.cpp's MockitnowFastAnswer
+  void* session;
+  unsigned* calls;
+  unsigned* count;
+  std::uint64_t bits;
+};
+extern "C" FastAnswer mockitnow_fast_answer[];
+extern "C" const unsigned char mockitnow_fast_stubs[];
+constexpr bool kInPlace = true;
+// Whether slot `fn`'s answer is in place (its pad jumps to a fast stub).
+bool AnsweredInPlace(const void* fn) {
+  const PadForm form = FormOf(Pad(fn));
+  if (form.opcode != 0xe9) return false;
+  return mockitnow_fast_answer[(form.to - mockitnow_fast_stubs) / 16].session != nullptr;
+}
+#else
+constexpr bool kInPlace = false;  // the fast entry always asks C++
+bool AnsweredInPlace(const void*) { return false; }
+#endif
+template <class F>
+bool InPlace(F* fn) {
+  return AnsweredInPlace(reinterpret_cast<const void*>(fn));
+}
+}  // namespace
+
+TEST(FastRedirect, AConstantDefaultReturnIsAnsweredInPlaceAndCounted) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  auto handle = REGISTER(Fast::Triple);
+  handle.DefaultReturn(42);
+  EXPECT_FALSE(InPlace(&Fast::Triple)) << "no call yet";
+  EXPECT_EQ(Fast::Triple(1), 42);  // the ordinary way: puts the answer in place
+  EXPECT_EQ(InPlace(&Fast::Triple), kInPlace);
+  long sum = 0;
+  for (int i = 0; i < 1000; ++i) sum += Fast::CallTriple(i) + Fast::Triple(i);
+  EXPECT_EQ(sum, 2000L * 42);
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 2001u);
+  EXPECT_EQ(handle.CallCount(), 2001u);
+}
+
+TEST(FastRedirect, AnswersInPlaceAreWidenedAsTheReturnTypeIs) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  int cell = 5;
+  REGISTER(Fast::Small).DefaultReturn(static_cast<signed char>(-5));
+  REGISTER(Fast::Port).DefaultReturn(static_cast<unsigned short>(65535));
+  REGISTER(Fast::IsEven).DefaultReturn(true);
+  REGISTER(Fast::Wide).DefaultReturn(-(1LL << 40));
+  REGISTER(Fast::ModeOf).DefaultReturn(Fast::Mode::kOff);
+  REGISTER(Fast::Label).DefaultReturn("mocked");
+  REGISTER(Fast::Cell).DefaultReturn(cell);
+  for (int round = 0; round < 3; ++round) {  // round 0 puts each in place
+    SCOPED_TRACE(round);
+    EXPECT_EQ(Fast::Small(0), -5);
+    EXPECT_EQ(Fast::SmallPlusOne(0), -4);
+    EXPECT_EQ(Fast::Port(0), 65535);
+    EXPECT_TRUE(Fast::IsEven(1));
+    EXPECT_EQ(Fast::Wide(0), -(1LL << 40));
+    EXPECT_EQ(Fast::ModeOf(5), Fast::Mode::kOff);
+    EXPECT_STREQ(Fast::Label(1), "mocked");
+    EXPECT_EQ(&Fast::Cell(0), &cell);
+  }
+  EXPECT_EQ(InPlace(&Fast::Small), kInPlace);
+  EXPECT_EQ(InPlace(&Fast::Port), kInPlace);
+  EXPECT_EQ(InPlace(&Fast::IsEven), kInPlace);
+  EXPECT_EQ(InPlace(&Fast::Wide), kInPlace);
+  EXPECT_EQ(InPlace(&Fast::ModeOf), kInPlace);
+  EXPECT_EQ(InPlace(&Fast::Label), kInPlace);
+  EXPECT_EQ(InPlace(&Fast::Cell), kInPlace);
+  EXPECT_EQ(mocker.CallCount(&Fast::Small), 6u);
+  EXPECT_EQ(mocker.CallCount(&Fast::Cell), 3u);
+}
+
+TEST(FastRedirect, OnlyAConstantInTheReturnRegisterIsAnsweredInPlace) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Scale).DefaultReturn(2.5);  // returned in xmm0
+  int seen = 0;
+  REGISTER(Fast::Triple).DefaultInvoke([&](int x) { return seen = x; });
+  REGISTER(Fast::Checked).DefaultThrow(std::runtime_error("mocked"));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(Fast::Scale(1, 1), 2.5);
+    EXPECT_EQ(Fast::Triple(i + 7), i + 7);
+    EXPECT_EQ(seen, i + 7);
+    EXPECT_THROW(Fast::Checked(1), std::runtime_error);
+  }
+  EXPECT_FALSE(InPlace(&Fast::Scale));
+  EXPECT_FALSE(InPlace(&Fast::Triple));
+  EXPECT_FALSE(InPlace(&Fast::Checked));
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 3u);
+}
+
+TEST(FastRedirect, EveryChangeOfBehaviourTakesTheAnswerBack) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  auto triple = REGISTER(Fast::Triple).DefaultReturn(1);
+  EXPECT_EQ(Fast::Triple(0), 1);
+  EXPECT_EQ(Fast::Triple(0), 1);
+  EXPECT_EQ(InPlace(&Fast::Triple), kInPlace);
+  triple.DefaultReturn(2);  // a new constant
+  EXPECT_FALSE(InPlace(&Fast::Triple));
+  EXPECT_EQ(Fast::Triple(0), 2);
+  EXPECT_EQ(Fast::Triple(0), 2);
+  triple.DefaultInvoke([](int x) { return -x; });  // no constant any more
+  EXPECT_EQ(Fast::Triple(9), -9);
+  EXPECT_EQ(Fast::Triple(8), -8);
+  EXPECT_FALSE(InPlace(&Fast::Triple));
+  triple.DefaultReturn(3);
+  EXPECT_EQ(Fast::Triple(0), 3);
+  // An expectation of its own: it takes the calls it matches.
+  MOCKITNOW_EXPECT_CALL(Fast::Triple).With(5).Return(50).Times(2);
+  EXPECT_FALSE(InPlace(&Fast::Triple));
+  EXPECT_EQ(Fast::Triple(5), 50);
+  EXPECT_EQ(Fast::Triple(6), 3);
+  EXPECT_EQ(Fast::CallTriple(5), 50);
+  EXPECT_EQ(Fast::Triple(5), 3);  // saturated: the default again
+  EXPECT_FALSE(InPlace(&Fast::Triple)) << "an expectation names it";
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 11u);
+}
+
+TEST(FastRedirect, RecordStillRecordsAFunctionAnsweredInPlace) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultReturn(42);
+  EXPECT_EQ(Fast::Triple(1), 42);
+  EXPECT_EQ(Fast::Triple(1), 42);
+  RECORD { EXPECT_RETURN(Fast::Triple(3), 9); }
+  REPLAY {
+    EXPECT_EQ(Fast::Triple(3), 9);
+    EXPECT_EQ(Fast::Triple(4), 42);
+  }
+}
+
+TEST(FastRedirect, CallsMadeInsideMockItNowRunForRealWhenAnsweredInPlace) {
+  // A callable of another mock runs inside MockItNow: a registered function
+  // it calls runs its real body there, in place or not.
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultReturn(42);
+  REGISTER(Fast::Scale).DefaultInvoke([](double a, double) { return double(Fast::Triple(int(a))); });
+  EXPECT_EQ(Fast::Triple(5), 42);
+  EXPECT_EQ(Fast::Triple(5), 42);
+  EXPECT_EQ(InPlace(&Fast::Triple), kInPlace);
+  EXPECT_EQ(Fast::Scale(5, 0), 16.0);
+  EXPECT_EQ(Fast::Triple(5), 42);
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 3u) << "the real call is not counted";
+}
+
+TEST(FastRedirect, InterceptAllThreadsTakesTheAnswerBack) {
+  MockItNow::Mocker mocker;
+  mocker.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultReturn(42);
+  EXPECT_EQ(Fast::Triple(5), 42);
+  EXPECT_EQ(Fast::Triple(5), 42);
+  EXPECT_EQ(InPlace(&Fast::Triple), kInPlace);
+  int other = 0;
+  std::thread before([&] { other = Fast::Triple(5); });
+  before.join();
+  EXPECT_EQ(other, 16) << "another thread: the real body";
+  mocker.InterceptAllThreads(true);
+  EXPECT_FALSE(InPlace(&Fast::Triple));
+  std::thread after([&] { other = Fast::Triple(5); });
+  after.join();
+  EXPECT_EQ(other, 42);
+  EXPECT_EQ(Fast::Triple(5), 42);
+  EXPECT_FALSE(InPlace(&Fast::Triple)) << "calls of every thread share the counts";
+  EXPECT_EQ(mocker.CallCount(&Fast::Triple), 4u);
+}
+
+TEST(FastRedirect, AnswersInPlaceEndWithTheirMocker) {
+  {
+    MockItNow::Mocker mocker;
+    mocker.SetFastRedirect(true);
+    REGISTER(Fast::Triple).DefaultReturn(42);
+    EXPECT_EQ(Fast::Triple(5), 42);
+    EXPECT_EQ(Fast::Triple(5), 42);
+  }
+  EXPECT_FALSE(InPlace(&Fast::Triple));
+  EXPECT_EQ(Fast::Triple(5), 16);
+  MockItNow::Mocker next;
+  next.SetFastRedirect(true);
+  REGISTER(Fast::Triple).DefaultReturn(7);
+  EXPECT_EQ(Fast::Triple(5), 7);
+  EXPECT_EQ(Fast::Triple(5), 7);
+  EXPECT_EQ(next.CallCount(&Fast::Triple), 2u);
+}

@@ -7,6 +7,7 @@
 #define MOCKITNOW_INTERNAL_EXPECTATION_H_
 
 #include <any>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <string>
@@ -168,6 +169,31 @@ class TypedExpectation
     return &ret_;
   }
 
+  bool ConstantAnswer(std::uint64_t* bits) const override {
+    if (action_ != ActionKind::kReturn || !outs_.empty() || capture_) return false;
+    using S = Decay<R>;
+    if constexpr (std::is_reference_v<R>) {
+      if (!ret_.ptr) return false;
+      *bits = reinterpret_cast<std::uintptr_t>(ret_.ptr);
+      return true;
+    } else if constexpr ((std::is_integral_v<S> || std::is_enum_v<S> ||
+                          std::is_pointer_v<S>) && sizeof(S) <= sizeof(std::uint64_t)) {
+      if (!ret_.value) return false;
+      const S& v = *ret_.value;
+      if constexpr (std::is_pointer_v<S>) {
+        *bits = reinterpret_cast<std::uintptr_t>(v);
+      } else if constexpr (std::is_enum_v<S>) {
+        *bits = Widen(static_cast<std::underlying_type_t<S>>(v));
+      } else {
+        *bits = Widen(v);
+      }
+      return true;
+    } else {
+      (void)bits;
+      return false;
+    }
+  }
+
   // ----- used by the trampoline -----
 
   R Perform(ArgsRef& args) {
@@ -309,6 +335,16 @@ class TypedExpectation
       ret_.Set(v);
       action_ = ActionKind::kReturn;
     }
+  }
+
+  // Sign- or zero-extended to 64 bits, as gcc and clang leave a returned
+  // integer in rax: a caller may rely on the extension.
+  template <class I>
+  static std::uint64_t Widen(I v) {
+    if constexpr (std::is_signed_v<I>)
+      return static_cast<std::uint64_t>(static_cast<std::int64_t>(v));
+    else
+      return static_cast<std::uint64_t>(v);
   }
 
   template <class Rr = R>

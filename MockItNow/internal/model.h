@@ -10,6 +10,7 @@
 #include <any>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <memory>
@@ -145,6 +146,16 @@ class ExpectationBase {
   virtual void SetReturnErased(const std::any& value) = 0;
   virtual const std::type_info& ReturnType() const = 0;
   virtual void* ReturnHolder() = 0;
+  // True when every call this expectation takes only returns one constant
+  // that travels in the integer return register (an integer, enum, pointer
+  // or reference: no out-parameter, no spy, no callable), with `*bits` its
+  // value widened as a compiled function widens it. The fast redirect's
+  // entry then gives that answer itself, without entering C++ (see
+  // mockitnow_fast_answer in src/dispatch.cpp).
+  virtual bool ConstantAnswer(std::uint64_t* bits) const {
+    (void)bits;
+    return false;
+  }
 
   void SetThrow(std::exception_ptr e);
   void SetCallOriginal() { action_ = ActionKind::kCallOriginal; }

@@ -54,6 +54,8 @@ class Session {
   bool EnterPhase(Phase phase, const char* file, int line);
   void LeavePhase(Phase phase, bool unwinding);
 
+  // Whether any expectation but its default behaviour names `reg`.
+  bool HasExpectationsFor(const Registration* reg) const;
   ExpectationBase* LastRecorded() const { return last_recorded_; }
   const OutSlotBase* FindOutSlot(const void* address) const;
   OutSlotBase* AddOutSlot(std::unique_ptr<OutSlotBase> slot);

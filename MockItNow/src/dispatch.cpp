@@ -4,6 +4,8 @@
 // threads are inside a mock: pins, in_flight counts, kept sessions.
 #include <atomic>
 #include <chrono>
+#include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <mutex>
 #include <thread>
@@ -16,6 +18,29 @@
 extern "C" {
 __attribute__((visibility("hidden"))) unsigned char mockitnow_active = 0;
 __attribute__((visibility("hidden"))) unsigned char mockitnow_site_filter[1 << 16] = {};
+
+// A fast-redirect slot's answer in place (the x86-64 System V fast entry,
+// fentry-x86_64-sysv.S, reads it; 32 bytes each, the layout it assumes):
+// while `session` is set, a call on that session's thread that is not
+// inside MockItNow is answered by the entry itself: both counters go up by
+// one and `bits` is returned in rax, without saving a register or entering
+// C++. It stands for exactly what the trampoline would do: the function's
+// only behaviour is a DefaultReturn of a constant the integer return
+// register carries (ExpectationBase::ConstantAnswer), no other expectation
+// names it, the session is not in RECORD and takes no other thread's calls.
+// Set by the owner's own call (mockitnow_fast_dispatch); cleared, with
+// `session` first, by everything that could change one of those facts
+// (FastAnswersChanged).
+struct MockitnowFastAnswer {
+  MockItNow::internal::Session* session;  // null: no answer in place
+  unsigned* calls;                        // the Registration's calls
+  unsigned* count;                        // its default behaviour's count
+  std::uint64_t bits;                     // rax, widened
+};
+static_assert(sizeof(MockitnowFastAnswer) == 32 || sizeof(void*) != 8,
+              "fentry-x86_64-sysv.S indexes the answers 32 bytes apart");
+// MOCKITNOW_FAST_STUBS entries: one per fast stub.
+__attribute__((visibility("hidden"))) MockitnowFastAnswer mockitnow_fast_answer[256] = {};
 }
 
 namespace MockItNow {
@@ -105,11 +130,65 @@ void FilterRemove(const void* site) {
 }
 
 void SetAllThreadsSession(Session* s, bool on) {
+  FastAnswersChanged(s);
   if (on) {
     g_all_threads_session.store(s);
   } else {
     g_all_threads_session.compare_exchange_strong(s, nullptr);
   }
+}
+
+// The answers in place (mockitnow_fast_answer). The assembly that reads them
+// exists for x86-64 System V only; elsewhere none is ever set.
+namespace {
+#if defined(__x86_64__) && !defined(_WIN32)
+constexpr bool kAnswersInPlace = true;
+static_assert(offsetof(ThreadState, guard) == 0 && offsetof(ThreadState, session) == 8,
+              "fentry-x86_64-sysv.S reads ThreadState::guard and ::session there");
+#else
+constexpr bool kAnswersInPlace = false;
+#endif
+constexpr unsigned kAnswers = sizeof mockitnow_fast_answer / sizeof mockitnow_fast_answer[0];
+// Bumped by every change: a slot found unfit is not examined again until
+// something changed (g_answer_checked[k] == g_answer_epoch), so functions
+// with expectations pay nothing per call for the check.
+std::atomic<unsigned> g_answer_epoch{1};
+std::atomic<unsigned> g_answer_checked[kAnswers];
+
+void ClearAnswer(MockitnowFastAnswer& a) {
+  __atomic_store_n(&a.session, nullptr, __ATOMIC_RELEASE);
+}
+
+// On the owner's thread, in its own call of slot k's function (which goes
+// on the ordinary way): puts the answer in place when it stands for what
+// the trampoline would do.
+void MaybeAnswerInPlace(unsigned k, Session* s, Registration* r) {
+  if (!kAnswersInPlace || k >= kAnswers) return;
+  MockitnowFastAnswer& a = mockitnow_fast_answer[k];
+  if (__atomic_load_n(&a.session, __ATOMIC_ACQUIRE)) return;  // another session's
+  const unsigned epoch = g_answer_epoch.load(std::memory_order_acquire);
+  if (g_answer_checked[k].load(std::memory_order_relaxed) == epoch) return;
+  g_answer_checked[k].store(epoch, std::memory_order_relaxed);
+  std::uint64_t bits = 0;
+  ExpectationBase* d = r->default_behaviour.get();
+  if (!d || s->phase() == Phase::kRecord || s->intercept_all_threads() ||
+      s->HasExpectationsFor(r) || !d->ConstantAnswer(&bits))
+    return;
+  a.calls = &r->calls;
+  a.count = &d->count;
+  a.bits = bits;
+  __atomic_store_n(&a.session, s, __ATOMIC_RELEASE);
+  // A change made meanwhile (a signal handler's, another thread's) may not
+  // have seen this answer: take it back, the next call decides again.
+  if (g_answer_epoch.load(std::memory_order_acquire) != epoch) ClearAnswer(a);
+}
+}  // namespace
+
+void FastAnswersChanged(Session* s) {
+  if (!kAnswersInPlace) return;
+  g_answer_epoch.fetch_add(1, std::memory_order_acq_rel);
+  for (MockitnowFastAnswer& a : mockitnow_fast_answer)
+    if (__atomic_load_n(&a.session, __ATOMIC_RELAXED) == s) ClearAnswer(a);
 }
 
 }  // namespace internal
@@ -171,6 +250,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(u
   if (!ts.guard && s && slot.owner.load(std::memory_order_acquire) == s &&
       !s->ended.load(std::memory_order_relaxed)) {
     if (Registration* r = slot.reg.load(std::memory_order_relaxed)) {
+      MaybeAnswerInPlace(k, s, r);  // for the calls after this one
       if (PushHandoff(ts, r, nullptr)) return r->target;
     }
   }

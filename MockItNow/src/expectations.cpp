@@ -32,6 +32,7 @@ void ExpectationBase::ReportUsage(const std::string& message) {
 }
 
 void Session::AddRecorded(std::unique_ptr<ExpectationBase> e) {
+  FastAnswersChanged(this);
   e->recorded = true;
   e->in_order = true;
   RecordScopeState* st = ThisThread().record_scope;
@@ -48,12 +49,19 @@ void Session::AddRecorded(std::unique_ptr<ExpectationBase> e) {
 }
 
 void Session::AddDirect(std::unique_ptr<ExpectationBase> e, bool in_order) {
+  FastAnswersChanged(this);
   e->in_order = in_order;
   if (in_order)
     sequence_.push_back(e.get());
   else
     free_.push_back(e.get());
   owned_.push_back(std::move(e));
+}
+
+bool Session::HasExpectationsFor(const Registration* reg) const {
+  for (const auto& e : owned_)
+    if (e->reg() == reg) return true;
+  return false;
 }
 
 ExpectationBase* Session::Default(Registration* reg) {

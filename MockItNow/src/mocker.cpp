@@ -47,6 +47,7 @@ bool Session::EnterPhase(Phase p, const char* file, int line) {
   }
   phase_ = p;
   phase_loc_ = {file, line};
+  FastAnswersChanged(this);
   return true;
 }
 
@@ -57,6 +58,7 @@ void Session::SetInterceptAllThreads(bool all) {
 }
 
 void Session::LeavePhase(Phase p, bool unwinding) {
+  FastAnswersChanged(this);
   if (p == Phase::kRecord) {
     bool that = false;
     if (!unwinding && DropUntakenOutSlots(&that)) {

@@ -142,6 +142,7 @@ bool Session::Unpublish() {
 void Session::Shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
+  FastAnswersChanged(this);  // before anything they point to goes
   SetFast(this, false);
   for (auto& reg : regs_) {
     FilterRemove(reg->site);
@@ -308,6 +309,7 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
   if (info.alias && info.alias != info.site && !Lookup(info.alias)) Insert(info.alias, raw);
   FilterAdd(raw->site);
   if (fast) BindFast(info.pad, raw, this);  // from now on no lookup for this thread
+  FastAnswersChanged(this);                  // the slot's answer decided anew
   if (regs_.empty()) ActiveAdd(1);
   regs_.push_back(std::move(reg));
   WatchClones(raw);
@@ -322,6 +324,8 @@ Registration* Session::RegisterChecked(const void* fn, const char* text,
 // makes it a usage failure at the REGISTER line.
 ExpectationBase& DefaultBehaviour(Registration* reg,
                                   std::unique_ptr<ExpectationBase> (*make)(Registration*)) {
+  // The caller changes it next (DefaultReturn, DefaultThrow ...).
+  FastAnswersChanged(reg->session);
   if (!reg->default_behaviour) {
     std::unique_ptr<ExpectationBase> e = make(reg);
     e->times.AnyNumber();

@@ -22,6 +22,14 @@ void ActiveAdd(int delta);
 void FilterAdd(const void* site);
 void FilterRemove(const void* site);
 
+// dispatch.cpp: takes back every answer the fast redirect's entry gives in
+// place for `s` (mockitnow_fast_answer), and has the next call of each
+// fast function decide again. Called for every change that could make such
+// an answer differ from what the trampoline would do: a phase, an
+// expectation added, a default behaviour touched, a registration bound or
+// ended, InterceptAllThreads.
+void FastAnswersChanged(Session* s);
+
 // dispatch.cpp: waits until every call from another thread that may have
 // found a just-unpublished session holds its registration's in_flight
 // count; false if `until` passed first.

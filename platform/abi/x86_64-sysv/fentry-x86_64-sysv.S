@@ -200,8 +200,10 @@ mockitnow_redirect_landing:
  * in step); the real body is reached by a jump to the site (pad + 5).
  *
  * Stub k (16 bytes each, MOCKITNOW_FAST_STUBS of them, pre-assembled here,
- * so no code is generated at run time and W^X holds): load k, jump to the
- * common entry. r11 is the only register free at a function's entry. */
+ * so no code is generated at run time and W^X holds): load the address of
+ * slot k's answer (mockitnow_fast_answer[k], 32 bytes each, which also
+ * names k), jump to the common entry. r11 is the only register free at a
+ * function's entry. */
 #define MOCKITNOW_FAST_STUBS 256
 
         .globl  mockitnow_fast_stubs
@@ -213,15 +215,27 @@ mockitnow_fast_stubs:
         .set    stub_index, 0
         .rept   MOCKITNOW_FAST_STUBS
         .p2align 4                           /* stub k at 16*k                */
-        movl    $stub_index, %r11d           /* k: which slot (6 bytes)       */
+        leaq    mockitnow_fast_answer+32*stub_index(%rip), %r11 /* slot k (7) */
         jmp     mockitnow_fast_entry         /* the common fast path (5)      */
         .set    stub_index, stub_index + 1
         .endr
         .cfi_endproc
         .size   mockitnow_fast_stubs, .-mockitnow_fast_stubs
 
-/* The common fast path. r11d = slot index; every argument register is the
- * caller's. Saves them like __fentry__'s slow path, asks
+/* The common fast path. r11 = &mockitnow_fast_answer[k]; every argument
+ * register is the caller's.
+ *
+ * First the answer in place (src/dispatch.cpp says when one is set): if
+ * slot k has one for this thread's session and the thread is not inside
+ * MockItNow (ThreadState::guard at offset 0, ::session at 8, of the
+ * thread_local behind internal::ThisThread(), reached through its
+ * initial-exec TLS offset), it counts the call twice over, as the
+ * trampoline would (the registration's calls, the default behaviour's
+ * count), and returns the constant to the caller: the caller's `call` is
+ * matched by this `ret`. Only rax, which the function's own return
+ * overwrites, and r11 are touched; rax is saved until the answer is known.
+ *
+ * Otherwise: saves them like __fentry__'s slow path, asks
  * mockitnow_fast_dispatch(k) where to go (the mock's trampoline, or
  * the function's site = the real body just after the pad), restores them
  * bit for bit and tail-jumps there with the caller's return address on top
@@ -237,8 +251,35 @@ mockitnow_fast_stubs:
         .p2align 4
 mockitnow_fast_entry:
         .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
+        pushq   %rax                         /* varargs count: kept for now   */
+        .cfi_adjust_cfa_offset 8
+        movq    _ZZN9MockItNow8internal10ThisThreadEvE5state@gottpoff(%rip), %rax
+                                             /* ^ ThreadState's offset to fs  */
+        cmpb    $0, %fs:(%rax)               /* guard: inside MockItNow?      */
+        jne     .Lfast_no_answer             /* yes: its calls run for real   */
+        movq    %fs:8(%rax), %rax            /* this thread's session         */
+        testq   %rax, %rax                   /* none: no answer is for it     */
+        jz      .Lfast_no_answer
+        cmpq    %rax, 0(%r11)                /* the answer's session?         */
+        jne     .Lfast_no_answer             /* another (or none): ask C++    */
+        movq    8(%r11), %rax                /* &Registration::calls          */
+        incl    (%rax)                       /* one more call                 */
+        movq    16(%r11), %rax               /* &default behaviour's count    */
+        incl    (%rax)                       /* taken by it                   */
+        movq    24(%r11), %rax               /* the constant, widened         */
+        .cfi_remember_state
+        addq    $8, %rsp                     /* drop the saved rax            */
+        .cfi_adjust_cfa_offset -8
+        ret                                  /* to the caller, answered       */
+        .cfi_restore_state
+.Lfast_no_answer:
+        popq    %rax                         /* the caller's rax back         */
+        .cfi_adjust_cfa_offset -8
         ENTER                                /* rbp frame, aligned block      */
         SAVE_GPRS                            /* rax is saved: free from here  */
+        leaq    mockitnow_fast_answer(%rip), %rax /* answer 0                 */
+        subq    %rax, %r11                   /* 32 * k                        */
+        shrq    $5, %r11                     /* k: the slot index             */
         leaq    mockitnow_fast_novec(%rip), %rax /* per-slot flags            */
         movzbl  (%rax,%r11), %eax            /* 1: no vector arguments        */
         movq    %rax, 72(%rsp)               /* keep the choice for restoring */
