@@ -1,6 +1,8 @@
 // The fast redirect (Mocker::SetFastRedirect): a registered PATCHABLE pad
 // becomes `jmp` to a pre-assembled stub (x86-64), the mock returns straight
 // to its caller, and every answer and rule stays what it is without it.
+// Also the answers in place (a constant DefaultReturn given by the fast
+// entry or by __fentry__ itself), over both paths.
 // Built in every configuration (gcc and clang, -O0 and -O2) over its own
 // PATCHABLE code under test (tests/CMakeLists.txt); on i386 the option is
 // accepted and the pad is armed the ordinary way.
@@ -333,14 +335,16 @@ TEST(FastRedirect, AnotherMockerRegistersAFastArmedFunction) {
   EXPECT_EQ(mocker.CallCount(&Fast::Triple), 1u);
 }
 
-// ---- Answers in place: a constant DefaultReturn given by the fast entry ----
-// On x86-64 System V the fast entry answers a function whose only behaviour
-// is a constant DefaultReturn itself (src/dispatch.cpp, mockitnow_fast_answer):
-// the first call of the Mocker's thread goes the ordinary way and puts the
-// answer in place, later ones never enter C++. Everything the trampoline
-// would have done must still hold: the value, widened as the return type
-// is; the call counts; every change of behaviour; calls made inside
-// MockItNow running for real; RECORD recording.
+// ---- Answers in place: a constant DefaultReturn given by the assembly ----
+// On x86-64 System V a function whose only behaviour is a constant
+// DefaultReturn is answered without entering C++ (src/dispatch.cpp): by the
+// fast entry per stub (SetFastRedirect), and by __fentry__ per hook site
+// (the ordinary `call __fentry__`, here from the same PATCHABLE pads). The
+// first call of the Mocker's thread goes the ordinary way and puts the
+// answer in place. Everything the trampoline would have done must still
+// hold: the value, widened as the return type is; the call counts; every
+// change of behaviour; calls made inside MockItNow running for real; RECORD
+// recording. Each test runs over both paths (the parameter: fast or not).
 namespace {
 #if defined(__x86_64__) && !defined(_WIN32)
 struct FastAnswer {  // src/dispatch.cpp's MockitnowFastAnswer
@@ -349,28 +353,49 @@ struct FastAnswer {  // src/dispatch.cpp's MockitnowFastAnswer
   unsigned* count;
   std::uint64_t bits;
 };
+struct SiteAnswer {  // and MockitnowSiteAnswer
+  const void* site;
+  FastAnswer answer;
+  char pad[64 - 40];
+};
 extern "C" FastAnswer mockitnow_fast_answer[];
+extern "C" SiteAnswer mockitnow_site_answer[];
 extern "C" const unsigned char mockitnow_fast_stubs[];
 constexpr bool kInPlace = true;
-// Whether slot `fn`'s answer is in place (its pad jumps to a fast stub).
+// Whether `fn`'s answer is in place: in its fast stub's slot when its pad
+// jumps to one, else in its hook site's entry.
 bool AnsweredInPlace(const void* fn) {
-  const PadForm form = FormOf(Pad(fn));
-  if (form.opcode != 0xe9) return false;
-  return mockitnow_fast_answer[(form.to - mockitnow_fast_stubs) / 16].session != nullptr;
+  const unsigned char* pad = Pad(fn);
+  const PadForm form = FormOf(pad);
+  if (form.opcode == 0xe9)
+    return mockitnow_fast_answer[(form.to - mockitnow_fast_stubs) / 16].session != nullptr;
+  const unsigned char* site = pad + 5;
+  const SiteAnswer& e = mockitnow_site_answer[(reinterpret_cast<std::uintptr_t>(site) >> 4) % 1024];
+  return e.site == site && e.answer.session != nullptr;
 }
 #else
-constexpr bool kInPlace = false;  // the fast entry always asks C++
+constexpr bool kInPlace = false;  // the hook and the fast entry always ask C++
 bool AnsweredInPlace(const void*) { return false; }
 #endif
 template <class F>
 bool InPlace(F* fn) {
   return AnsweredInPlace(reinterpret_cast<const void*>(fn));
 }
+
+// The parameter: SetFastRedirect or not.
+class AnswerInPlace : public ::testing::TestWithParam<bool> {
+ protected:
+  AnswerInPlace() { mocker.SetFastRedirect(GetParam()); }
+  MockItNow::Mocker mocker;
+};
 }  // namespace
 
-TEST(FastRedirect, AConstantDefaultReturnIsAnsweredInPlaceAndCounted) {
-  MockItNow::Mocker mocker;
-  mocker.SetFastRedirect(true);
+INSTANTIATE_TEST_SUITE_P(Paths, AnswerInPlace, ::testing::Values(true, false),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "FastEntry" : "Hook";
+                         });
+
+TEST_P(AnswerInPlace, AConstantDefaultReturnIsAnsweredInPlaceAndCounted) {
   auto handle = REGISTER(Fast::Triple);
   handle.DefaultReturn(42);
   EXPECT_FALSE(InPlace(&Fast::Triple)) << "no call yet";
@@ -383,9 +408,7 @@ TEST(FastRedirect, AConstantDefaultReturnIsAnsweredInPlaceAndCounted) {
   EXPECT_EQ(handle.CallCount(), 2001u);
 }
 
-TEST(FastRedirect, AnswersInPlaceAreWidenedAsTheReturnTypeIs) {
-  MockItNow::Mocker mocker;
-  mocker.SetFastRedirect(true);
+TEST_P(AnswerInPlace, AnswersInPlaceAreWidenedAsTheReturnTypeIs) {
   int cell = 5;
   REGISTER(Fast::Small).DefaultReturn(static_cast<signed char>(-5));
   REGISTER(Fast::Port).DefaultReturn(static_cast<unsigned short>(65535));
@@ -416,9 +439,7 @@ TEST(FastRedirect, AnswersInPlaceAreWidenedAsTheReturnTypeIs) {
   EXPECT_EQ(mocker.CallCount(&Fast::Cell), 3u);
 }
 
-TEST(FastRedirect, OnlyAConstantInTheReturnRegisterIsAnsweredInPlace) {
-  MockItNow::Mocker mocker;
-  mocker.SetFastRedirect(true);
+TEST_P(AnswerInPlace, OnlyAConstantInTheReturnRegisterIsAnsweredInPlace) {
   REGISTER(Fast::Scale).DefaultReturn(2.5);  // returned in xmm0
   int seen = 0;
   REGISTER(Fast::Triple).DefaultInvoke([&](int x) { return seen = x; });
@@ -435,9 +456,7 @@ TEST(FastRedirect, OnlyAConstantInTheReturnRegisterIsAnsweredInPlace) {
   EXPECT_EQ(mocker.CallCount(&Fast::Triple), 3u);
 }
 
-TEST(FastRedirect, EveryChangeOfBehaviourTakesTheAnswerBack) {
-  MockItNow::Mocker mocker;
-  mocker.SetFastRedirect(true);
+TEST_P(AnswerInPlace, EveryChangeOfBehaviourTakesTheAnswerBack) {
   auto triple = REGISTER(Fast::Triple).DefaultReturn(1);
   EXPECT_EQ(Fast::Triple(0), 1);
   EXPECT_EQ(Fast::Triple(0), 1);
@@ -463,9 +482,7 @@ TEST(FastRedirect, EveryChangeOfBehaviourTakesTheAnswerBack) {
   EXPECT_EQ(mocker.CallCount(&Fast::Triple), 11u);
 }
 
-TEST(FastRedirect, RecordStillRecordsAFunctionAnsweredInPlace) {
-  MockItNow::Mocker mocker;
-  mocker.SetFastRedirect(true);
+TEST_P(AnswerInPlace, RecordStillRecordsAFunctionAnsweredInPlace) {
   REGISTER(Fast::Triple).DefaultReturn(42);
   EXPECT_EQ(Fast::Triple(1), 42);
   EXPECT_EQ(Fast::Triple(1), 42);
@@ -476,11 +493,9 @@ TEST(FastRedirect, RecordStillRecordsAFunctionAnsweredInPlace) {
   }
 }
 
-TEST(FastRedirect, CallsMadeInsideMockItNowRunForRealWhenAnsweredInPlace) {
+TEST_P(AnswerInPlace, CallsMadeInsideMockItNowRunForRealWhenAnsweredInPlace) {
   // A callable of another mock runs inside MockItNow: a registered function
   // it calls runs its real body there, in place or not.
-  MockItNow::Mocker mocker;
-  mocker.SetFastRedirect(true);
   REGISTER(Fast::Triple).DefaultReturn(42);
   REGISTER(Fast::Scale).DefaultInvoke([](double a, double) { return double(Fast::Triple(int(a))); });
   EXPECT_EQ(Fast::Triple(5), 42);
@@ -491,9 +506,7 @@ TEST(FastRedirect, CallsMadeInsideMockItNowRunForRealWhenAnsweredInPlace) {
   EXPECT_EQ(mocker.CallCount(&Fast::Triple), 3u) << "the real call is not counted";
 }
 
-TEST(FastRedirect, InterceptAllThreadsTakesTheAnswerBack) {
-  MockItNow::Mocker mocker;
-  mocker.SetFastRedirect(true);
+TEST_P(AnswerInPlace, InterceptAllThreadsTakesTheAnswerBack) {
   REGISTER(Fast::Triple).DefaultReturn(42);
   EXPECT_EQ(Fast::Triple(5), 42);
   EXPECT_EQ(Fast::Triple(5), 42);
@@ -512,20 +525,24 @@ TEST(FastRedirect, InterceptAllThreadsTakesTheAnswerBack) {
   EXPECT_EQ(mocker.CallCount(&Fast::Triple), 4u);
 }
 
-TEST(FastRedirect, AnswersInPlaceEndWithTheirMocker) {
-  {
-    MockItNow::Mocker mocker;
-    mocker.SetFastRedirect(true);
-    REGISTER(Fast::Triple).DefaultReturn(42);
-    EXPECT_EQ(Fast::Triple(5), 42);
-    EXPECT_EQ(Fast::Triple(5), 42);
+TEST(AnswerInPlaceEnd, AnswersInPlaceEndWithTheirMocker) {
+  for (bool fast : {true, false}) {
+    SCOPED_TRACE(fast ? "fast entry" : "hook");
+    {
+      MockItNow::Mocker mocker;
+      mocker.SetFastRedirect(fast);
+      REGISTER(Fast::Triple).DefaultReturn(42);
+      EXPECT_EQ(Fast::Triple(5), 42);
+      EXPECT_EQ(Fast::Triple(5), 42);
+      EXPECT_EQ(InPlace(&Fast::Triple), kInPlace);
+    }
+    EXPECT_FALSE(InPlace(&Fast::Triple));
+    EXPECT_EQ(Fast::Triple(5), 16);
+    MockItNow::Mocker next;
+    next.SetFastRedirect(fast);
+    REGISTER(Fast::Triple).DefaultReturn(7);
+    EXPECT_EQ(Fast::Triple(5), 7);
+    EXPECT_EQ(Fast::Triple(5), 7);
+    EXPECT_EQ(next.CallCount(&Fast::Triple), 2u);
   }
-  EXPECT_FALSE(InPlace(&Fast::Triple));
-  EXPECT_EQ(Fast::Triple(5), 16);
-  MockItNow::Mocker next;
-  next.SetFastRedirect(true);
-  REGISTER(Fast::Triple).DefaultReturn(7);
-  EXPECT_EQ(Fast::Triple(5), 7);
-  EXPECT_EQ(Fast::Triple(5), 7);
-  EXPECT_EQ(next.CallCount(&Fast::Triple), 2u);
 }

@@ -172,7 +172,10 @@ class TypedExpectation
   bool ConstantAnswer(std::uint64_t* bits) const override {
     if (action_ != ActionKind::kReturn || !outs_.empty() || capture_) return false;
     using S = Decay<R>;
-    if constexpr (std::is_reference_v<R>) {
+    if constexpr (std::is_void_v<R>) {
+      (void)bits;
+      return false;
+    } else if constexpr (std::is_reference_v<R>) {
       if (!ret_.ptr) return false;
       *bits = reinterpret_cast<std::uintptr_t>(ret_.ptr);
       return true;

@@ -41,6 +41,19 @@ static_assert(sizeof(MockitnowFastAnswer) == 32 || sizeof(void*) != 8,
               "fentry-x86_64-sysv.S indexes the answers 32 bytes apart");
 // MOCKITNOW_FAST_STUBS entries: one per fast stub.
 __attribute__((visibility("hidden"))) MockitnowFastAnswer mockitnow_fast_answer[256] = {};
+
+// The same for the hook's own path (`call __fentry__`, -pg -mfentry or an
+// armed PATCHABLE pad), read by __fentry__ once the site filter let a call
+// through: entry (site >> 4) & 1023 answers calls at `site` alone (64 bytes
+// each). A site whose entry another site holds goes the ordinary way.
+struct MockitnowSiteAnswer {
+  const void* site;
+  MockitnowFastAnswer answer;
+  char pad_to_64[64 - sizeof(void*) - sizeof(MockitnowFastAnswer)];
+};
+static_assert(sizeof(MockitnowSiteAnswer) == 64 || sizeof(void*) != 8,
+              "fentry-x86_64-sysv.S indexes the entries 64 bytes apart");
+__attribute__((visibility("hidden"))) MockitnowSiteAnswer mockitnow_site_answer[1024] = {};
 }
 
 namespace MockItNow {
@@ -154,9 +167,40 @@ constexpr unsigned kAnswers = sizeof mockitnow_fast_answer / sizeof mockitnow_fa
 // with expectations pay nothing per call for the check.
 std::atomic<unsigned> g_answer_epoch{1};
 std::atomic<unsigned> g_answer_checked[kAnswers];
+constexpr unsigned kSiteAnswers = sizeof mockitnow_site_answer / sizeof mockitnow_site_answer[0];
+struct SiteChecked {
+  std::atomic<const void*> site{nullptr};
+  std::atomic<unsigned> epoch{0};
+};
+SiteChecked g_site_checked[kSiteAnswers];
+
+// How many answers are in place, so that a change (one per recorded call,
+// say) scans the tables only when there is something to take back.
+std::atomic<unsigned> g_in_place{0};
 
 void ClearAnswer(MockitnowFastAnswer& a) {
-  __atomic_store_n(&a.session, nullptr, __ATOMIC_RELEASE);
+  if (__atomic_exchange_n(&a.session, nullptr, __ATOMIC_ACQ_REL))
+    g_in_place.fetch_sub(1, std::memory_order_relaxed);
+}
+
+// Whether calls of `r` may be answered in place, and with what (`*bits`).
+bool AnswerFits(Session* s, Registration* r, std::uint64_t* bits) {
+  ExpectationBase* d = r->default_behaviour.get();
+  return d && s->phase() != Phase::kRecord && !s->intercept_all_threads() &&
+         !s->HasExpectationsFor(r) && d->ConstantAnswer(bits);
+}
+
+// Fills `a` for s and r, `session` last; takes it back if a change came
+// meanwhile (a signal handler's, another thread's), which may not have
+// seen it: the next call decides again.
+void PutInPlace(MockitnowFastAnswer& a, Session* s, Registration* r, std::uint64_t bits,
+                unsigned epoch) {
+  a.calls = &r->calls;
+  a.count = &r->default_behaviour->count;
+  a.bits = bits;
+  g_in_place.fetch_add(1);  // seq_cst, as the epoch: see FastAnswersChanged
+  __atomic_store_n(&a.session, s, __ATOMIC_RELEASE);
+  if (g_answer_epoch.load() != epoch) ClearAnswer(a);
 }
 
 // On the owner's thread, in its own call of slot k's function (which goes
@@ -170,25 +214,40 @@ void MaybeAnswerInPlace(unsigned k, Session* s, Registration* r) {
   if (g_answer_checked[k].load(std::memory_order_relaxed) == epoch) return;
   g_answer_checked[k].store(epoch, std::memory_order_relaxed);
   std::uint64_t bits = 0;
-  ExpectationBase* d = r->default_behaviour.get();
-  if (!d || s->phase() == Phase::kRecord || s->intercept_all_threads() ||
-      s->HasExpectationsFor(r) || !d->ConstantAnswer(&bits))
-    return;
-  a.calls = &r->calls;
-  a.count = &d->count;
-  a.bits = bits;
-  __atomic_store_n(&a.session, s, __ATOMIC_RELEASE);
-  // A change made meanwhile (a signal handler's, another thread's) may not
-  // have seen this answer: take it back, the next call decides again.
-  if (g_answer_epoch.load(std::memory_order_acquire) != epoch) ClearAnswer(a);
+  if (AnswerFits(s, r, &bits)) PutInPlace(a, s, r, bits, epoch);
 }
+
+// The hook's path: the same for `site`, r's own hook site (not an alias).
+void MaybeAnswerSiteInPlace(const void* site, Session* s, Registration* r) {
+  if (!kAnswersInPlace || site != r->site) return;
+  const unsigned i = (reinterpret_cast<std::uintptr_t>(site) >> 4) % kSiteAnswers;
+  MockitnowSiteAnswer& e = mockitnow_site_answer[i];
+  if (__atomic_load_n(&e.answer.session, __ATOMIC_ACQUIRE)) return;  // taken
+  const unsigned epoch = g_answer_epoch.load(std::memory_order_acquire);
+  SiteChecked& c = g_site_checked[i];
+  if (c.epoch.load(std::memory_order_relaxed) == epoch &&
+      c.site.load(std::memory_order_relaxed) == site)
+    return;
+  c.site.store(site, std::memory_order_relaxed);
+  c.epoch.store(epoch, std::memory_order_relaxed);
+  std::uint64_t bits = 0;
+  if (!AnswerFits(s, r, &bits)) return;
+  e.site = site;  // read before the session: set before it
+  PutInPlace(e.answer, s, r, bits, epoch);
+}
+
 }  // namespace
 
 void FastAnswersChanged(Session* s) {
   if (!kAnswersInPlace) return;
-  g_answer_epoch.fetch_add(1, std::memory_order_acq_rel);
+  // seq_cst, as PutInPlace's count and check: either it sees the new epoch
+  // (and takes its answer back) or this sees its count (and clears it).
+  g_answer_epoch.fetch_add(1);
+  if (g_in_place.load() == 0) return;
   for (MockitnowFastAnswer& a : mockitnow_fast_answer)
     if (__atomic_load_n(&a.session, __ATOMIC_RELAXED) == s) ClearAnswer(a);
+  for (MockitnowSiteAnswer& e : mockitnow_site_answer)
+    if (__atomic_load_n(&e.answer.session, __ATOMIC_RELAXED) == s) ClearAnswer(e.answer);
 }
 
 }  // namespace internal
@@ -210,6 +269,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
       s->CloneEntered(site);
       return nullptr;
     }
+    MaybeAnswerSiteInPlace(site, s, r);  // for the calls after this one
     if (!PushHandoff(ts, r, nullptr)) return nullptr;  // counted, reported at the end
     return r->target;
   }

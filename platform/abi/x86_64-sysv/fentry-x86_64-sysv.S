@@ -119,6 +119,30 @@
         movq    56(%rsp), %r10               /* static chain back             */
         .endm
 
+/* ANSWER_FROM a, off, miss: \off(\a) is a MockitnowFastAnswer (session,
+ * &calls, &count, bits; src/dispatch.cpp). If its session is this thread's
+ * and the thread is not inside MockItNow (ThreadState::guard at offset 0,
+ * ::session at 8, of internal::ThisThread()'s thread_local, reached through
+ * its initial-exec TLS offset), counts the call as the trampoline would
+ * and leaves the constant in rax; else jumps to \miss. Clobbers rax only
+ * (the caller has saved it). */
+        .macro  ANSWER_FROM a, off, miss
+        movq    _ZZN9MockItNow8internal10ThisThreadEvE5state@gottpoff(%rip), %rax
+                                             /* ^ ThreadState's offset to fs  */
+        cmpb    $0, %fs:(%rax)               /* guard: inside MockItNow?      */
+        jne     \miss                        /* yes: its calls run for real   */
+        movq    %fs:8(%rax), %rax            /* this thread's session         */
+        testq   %rax, %rax                   /* none: no answer is for it     */
+        jz      \miss
+        cmpq    %rax, \off(\a)               /* the answer's session?         */
+        jne     \miss                        /* another (or none): ask C++    */
+        movq    \off+8(\a), %rax             /* &Registration::calls          */
+        incl    (%rax)                       /* one more call                 */
+        movq    \off+16(\a), %rax            /* &default behaviour's count    */
+        incl    (%rax)                       /* taken by it                   */
+        movq    \off+24(\a), %rax            /* the constant, widened         */
+        .endm
+
         .text
         .globl  __fentry__
         .type   __fentry__, @function
@@ -139,10 +163,36 @@ __fentry__:
         movzwl  8(%rsp), %r11d               /* low 16 bits of the site       */
         leaq    mockitnow_site_filter(%rip), %rax
         cmpb    $0, (%rax,%r11)              /* a registered site may be here?*/
-        popq    %rax                         /* (pop leaves the flags alone)  */
+        jne     .Lin_place                   /* maybe: is its answer in place?*/
+        popq    %rax                         /* no: the caller's rax back     */
         .cfi_adjust_cfa_offset -8
-        jne     .Lslow                       /* maybe: ask the dispatcher     */
-        ret                                  /* no: straight into the body    */
+        ret                                  /* straight into the body        */
+
+.Lin_place:
+        /* A constant DefaultReturn answered here (src/dispatch.cpp,
+         * mockitnow_site_answer; the fast entry below does the same per
+         * stub): entry (site >> 4) & 1023 holds the site it answers, then
+         * its answer (ANSWER_FROM). The body is skipped: return into
+         * mockitnow_answer_landing, whose `ret` goes to the caller (one
+         * mispredicted return, as a redirect's). */
+        .cfi_adjust_cfa_offset 8
+        andl    $0x3ff0, %r11d               /* bits 4-13 of the site, << 4   */
+        leaq    mockitnow_site_answer(%rip), %rax
+        leaq    (%rax,%r11,4), %r11          /* its entry, 64 bytes each      */
+        movq    8(%rsp), %rax                /* the site                      */
+        cmpq    %rax, 0(%r11)                /* is the entry this site's?     */
+        jne     .Lslow_pop                   /* no (or empty): ask C++        */
+        ANSWER_FROM %r11, 8, .Lslow_pop      /* rax = the constant, or miss   */
+        leaq    mockitnow_answer_landing(%rip), %r11
+        movq    %r11, 8(%rsp)                /* return there, not to the body */
+        .cfi_remember_state
+        addq    $8, %rsp                     /* drop the saved rax            */
+        .cfi_adjust_cfa_offset -8
+        ret                                  /* to the landing, answered      */
+        .cfi_restore_state
+.Lslow_pop:
+        popq    %rax                         /* the caller's rax back         */
+        .cfi_adjust_cfa_offset -8
 
 .Lslow:
         ENTER_AND_SAVE
@@ -191,6 +241,18 @@ mockitnow_redirect_landing:
         .size   mockitnow_redirect_landing, .-mockitnow_redirect_landing
 
 
+/* Where an answer given in place by __fentry__ lands (above): rax holds
+ * it, the caller's return address is on top. */
+        .globl  mockitnow_answer_landing
+        .hidden mockitnow_answer_landing
+        .type   mockitnow_answer_landing, @function
+        .p2align 4
+mockitnow_answer_landing:
+        .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
+        ret                                  /* answered: back to the caller  */
+        .cfi_endproc
+        .size   mockitnow_answer_landing, .-mockitnow_answer_landing
+
 /* The fast redirect (Mocker::SetFastRedirect, PATCHABLE pads only): while a
  * registration opted in, its pad holds `jmp mockitnow_fast_stubs + 16*k`
  * instead of `call __fentry__`. Nothing is pushed, so the stack is exactly
@@ -226,12 +288,8 @@ mockitnow_fast_stubs:
  * register is the caller's.
  *
  * First the answer in place (src/dispatch.cpp says when one is set): if
- * slot k has one for this thread's session and the thread is not inside
- * MockItNow (ThreadState::guard at offset 0, ::session at 8, of the
- * thread_local behind internal::ThisThread(), reached through its
- * initial-exec TLS offset), it counts the call twice over, as the
- * trampoline would (the registration's calls, the default behaviour's
- * count), and returns the constant to the caller: the caller's `call` is
+ * slot k has one that is this thread's to take (ANSWER_FROM), the call is
+ * counted and the constant returned to the caller: the caller's `call` is
  * matched by this `ret`. Only rax, which the function's own return
  * overwrites, and r11 are touched; rax is saved until the answer is known.
  *
@@ -253,20 +311,7 @@ mockitnow_fast_entry:
         .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
         pushq   %rax                         /* varargs count: kept for now   */
         .cfi_adjust_cfa_offset 8
-        movq    _ZZN9MockItNow8internal10ThisThreadEvE5state@gottpoff(%rip), %rax
-                                             /* ^ ThreadState's offset to fs  */
-        cmpb    $0, %fs:(%rax)               /* guard: inside MockItNow?      */
-        jne     .Lfast_no_answer             /* yes: its calls run for real   */
-        movq    %fs:8(%rax), %rax            /* this thread's session         */
-        testq   %rax, %rax                   /* none: no answer is for it     */
-        jz      .Lfast_no_answer
-        cmpq    %rax, 0(%r11)                /* the answer's session?         */
-        jne     .Lfast_no_answer             /* another (or none): ask C++    */
-        movq    8(%r11), %rax                /* &Registration::calls          */
-        incl    (%rax)                       /* one more call                 */
-        movq    16(%r11), %rax               /* &default behaviour's count    */
-        incl    (%rax)                       /* taken by it                   */
-        movq    24(%r11), %rax               /* the constant, widened         */
+        ANSWER_FROM %r11, 0, .Lfast_no_answer /* rax = the constant, or miss  */
         .cfi_remember_state
         addq    $8, %rsp                     /* drop the saved rax            */
         .cfi_adjust_cfa_offset -8
