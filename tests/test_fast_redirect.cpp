@@ -336,7 +336,7 @@ TEST(FastRedirect, AnotherMockerRegistersAFastArmedFunction) {
 }
 
 // ---- Answers in place: a constant DefaultReturn given by the assembly ----
-// On x86-64 System V a function whose only behaviour is a constant
+// On x86-64 (System V and Win64) a function whose only behaviour is a constant
 // DefaultReturn is answered without entering C++ (src/dispatch.cpp): by the
 // fast entry per stub (SetFastRedirect), and by __fentry__ per hook site
 // (the ordinary `call __fentry__`, here from the same PATCHABLE pads). The
@@ -346,7 +346,7 @@ TEST(FastRedirect, AnotherMockerRegistersAFastArmedFunction) {
 // change of behaviour; calls made inside MockItNow running for real; RECORD
 // recording. Each test runs over both paths (the parameter: fast or not).
 namespace {
-#if defined(__x86_64__) && !defined(_WIN32)
+#if defined(__x86_64__)
 struct FastAnswer {  // src/dispatch.cpp's MockitnowFastAnswer
   void* session;
   unsigned* calls;

@@ -19,8 +19,9 @@ extern "C" {
 __attribute__((visibility("hidden"))) unsigned char mockitnow_active = 0;
 __attribute__((visibility("hidden"))) unsigned char mockitnow_site_filter[1 << 16] = {};
 
-// A fast-redirect slot's answer in place (the x86-64 System V fast entry,
-// fentry-x86_64-sysv.S, reads it; 32 bytes each, the layout it assumes):
+// A fast-redirect slot's answer in place (the x86-64 fast entries,
+// fentry-x86_64-sysv.S and -win64.S, read it; 32 bytes each, the layout
+// they assume):
 // while `session` is set, a call on that session's thread that is not
 // inside MockItNow is answered by the entry itself: both counters go up by
 // one and `bits` is returned in rax, without saving a register or entering
@@ -38,13 +39,13 @@ struct MockitnowFastAnswer {
   std::uint64_t bits;                     // rax, widened
 };
 static_assert(sizeof(MockitnowFastAnswer) == 32 || sizeof(void*) != 8,
-              "fentry-x86_64-sysv.S indexes the answers 32 bytes apart");
+              "the x86-64 thunks index the answers 32 bytes apart");
 // MOCKITNOW_FAST_STUBS entries: one per fast stub.
 __attribute__((visibility("hidden"))) MockitnowFastAnswer mockitnow_fast_answer[256] = {};
 
 // The same for the hook's own path (`call __fentry__`, -pg -mfentry or an
-// armed PATCHABLE pad), read by __fentry__ once the site filter let a call
-// through: entry (site >> 4) & 1023 answers calls at `site` alone (64 bytes
+// armed PATCHABLE pad), read by the hook (__fentry__, _penter) once the
+// site filter let a call through: entry (site >> 4) & 1023 answers calls at `site` alone (64 bytes
 // each). A site whose entry another site holds goes the ordinary way.
 struct MockitnowSiteAnswer {
   const void* site;
@@ -52,7 +53,7 @@ struct MockitnowSiteAnswer {
   char pad_to_64[64 - sizeof(void*) - sizeof(MockitnowFastAnswer)];
 };
 static_assert(sizeof(MockitnowSiteAnswer) == 64 || sizeof(void*) != 8,
-              "fentry-x86_64-sysv.S indexes the entries 64 bytes apart");
+              "the x86-64 thunks index the entries 64 bytes apart");
 __attribute__((visibility("hidden"))) MockitnowSiteAnswer mockitnow_site_answer[1024] = {};
 }
 
@@ -152,12 +153,12 @@ void SetAllThreadsSession(Session* s, bool on) {
 }
 
 // The answers in place (mockitnow_fast_answer). The assembly that reads them
-// exists for x86-64 System V only; elsewhere none is ever set.
+// exists for x86-64 (System V and Win64) only; elsewhere none is ever set.
 namespace {
-#if defined(__x86_64__) && !defined(_WIN32)
+#if defined(__x86_64__)
 constexpr bool kAnswersInPlace = true;
 static_assert(offsetof(ThreadState, guard) == 0 && offsetof(ThreadState, session) == 8,
-              "fentry-x86_64-sysv.S reads ThreadState::guard and ::session there");
+              "the x86-64 thunks read ThreadState::guard and ::session there");
 #else
 constexpr bool kAnswersInPlace = false;
 #endif

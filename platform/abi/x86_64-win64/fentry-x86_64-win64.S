@@ -96,6 +96,34 @@
         addq    $FRAME, %rsp                 /* free the frame                */
         .endm
 
+/* ANSWER_FROM a, off, miss: \off(\a) is a MockitnowFastAnswer (session,
+ * &calls, &count, bits; src/dispatch.cpp). If its session is this thread's
+ * and the thread is not inside MockItNow (ThreadState::guard at offset 0,
+ * ::session at 8, of the state the TEB's TLS slot points to, at the offset
+ * mockitnow_teb_state_offset gives once it is known: 0 before), counts the
+ * call as the trampoline would and leaves the constant in rax; else jumps
+ * to \miss. Clobbers rax only (the caller has saved it). */
+        .macro  ANSWER_FROM a, off, miss
+        movl    mockitnow_teb_state_offset(%rip), %eax /* TEB offset, or 0    */
+        testl   %eax, %eax                   /* not known (yet): ask C++      */
+        jz      \miss
+        movq    %gs:(%rax), %rax             /* this thread's ThreadState     */
+        testq   %rax, %rax                   /* none yet: ask C++ (makes it)  */
+        jz      \miss
+        cmpb    $0, (%rax)                   /* guard: inside MockItNow?      */
+        jne     \miss                        /* yes: its calls run for real   */
+        movq    8(%rax), %rax                /* this thread's session         */
+        testq   %rax, %rax                   /* none: no answer is for it     */
+        jz      \miss
+        cmpq    %rax, \off(\a)               /* the answer's session?         */
+        jne     \miss                        /* another (or none): ask C++    */
+        movq    \off+8(\a), %rax             /* &Registration::calls          */
+        incl    (%rax)                       /* one more call                 */
+        movq    \off+16(\a), %rax            /* &default behaviour's count    */
+        incl    (%rax)                       /* taken by it                   */
+        movq    \off+24(\a), %rax            /* the constant, widened         */
+        .endm
+
         .text
 /* The fast path: a leaf with no frame, so it needs no unwind information
  * (the unwinder takes the return address at 0(%rsp), which is right here). */
@@ -118,9 +146,30 @@ __fentry__:
         movzwl  8(%rsp), %r11d               /* low 16 bits of the site       */
         leaq    mockitnow_site_filter(%rip), %rax
         cmpb    $0, (%rax,%r11)              /* a registered site may be here?*/
-        popq    %rax                         /* (pop leaves the flags alone)  */
-        jne     mockitnow_penter_slow        /* maybe: ask the dispatcher     */
-        ret                                  /* no: straight into the body    */
+        jne     .Lin_place                   /* maybe: is its answer in place?*/
+        popq    %rax                         /* no: rax back                  */
+        ret                                  /* straight into the body        */
+.Lin_place:
+        /* A constant DefaultReturn answered here (src/dispatch.cpp,
+         * mockitnow_site_answer; the fast stubs do the same per slot): entry
+         * (site >> 4) & 1023 holds the site it answers, then its answer
+         * (ANSWER_FROM). The body is skipped: return into
+         * mockitnow_answer_landing, whose `ret` goes to the caller (one
+         * mispredicted return, as a redirect's). */
+        andl    $0x3ff0, %r11d               /* bits 4-13 of the site, << 4   */
+        leaq    mockitnow_site_answer(%rip), %rax
+        leaq    (%rax,%r11,4), %r11          /* its entry, 64 bytes each      */
+        movq    8(%rsp), %rax                /* the site                      */
+        cmpq    %rax, 0(%r11)                /* is the entry this site's?     */
+        jne     .Lslow_pop                   /* no (or empty): ask C++        */
+        ANSWER_FROM %r11, 8, .Lslow_pop      /* rax = the constant, or miss   */
+        leaq    mockitnow_answer_landing(%rip), %r11
+        movq    %r11, 8(%rsp)                /* return there, not to the body */
+        addq    $8, %rsp                     /* drop the saved rax            */
+        ret                                  /* to the landing, answered      */
+.Lslow_pop:
+        popq    %rax                         /* rax back                      */
+        jmp     mockitnow_penter_slow        /* ask the dispatcher            */
 
 /* The slow path, a function of its own so that its prologue is the first
  * thing in it (what SEH unwind codes describe); reached by a jump, with the
@@ -150,6 +199,13 @@ mockitnow_penter_slow:
         ret                                  /* rsp as at the function's entry*/
         .seh_endproc
 
+/* Where an answer given in place by _penter lands (above): rax holds it,
+ * the caller's return address is on top. A leaf without a frame. */
+        .def    mockitnow_answer_landing; .scl 3; .type 32; .endef
+        .p2align 4
+mockitnow_answer_landing:
+        ret                                  /* answered: back to the caller  */
+
 /* Where a redirected call lands: the mocked function's entry state (the
  * caller's return address on top, every argument register restored), r11
  * the typed mock. A leaf without a frame: no unwind information needed. */
@@ -162,8 +218,10 @@ mockitnow_redirect_landing:
  * registration opted in, its pad holds `jmp mockitnow_fast_stubs + 16*k`
  * instead of the hook call. Nothing is pushed: 0(%rsp) is the return address
  * into the caller, so the caller's `call` is matched by the mock's `ret`.
- * Stub k loads k into r11d (free at a function's entry) and jumps to the
- * common entry; the stubs are pre-assembled, no code is made at run time. */
+ * Stub k loads the address of slot k's answer (mockitnow_fast_answer[k],
+ * 32 bytes each, which also names k) into r11 (free at a function's entry)
+ * and jumps to the common entry; the stubs are pre-assembled, no code is
+ * made at run time. */
 #define MOCKITNOW_FAST_STUBS 256
 
         .globl  mockitnow_fast_stubs
@@ -173,12 +231,31 @@ mockitnow_fast_stubs:                        /* leaves without a frame        */
         .set    stub_index, 0
         .rept   MOCKITNOW_FAST_STUBS
         .p2align 4                           /* stub k at 16*k                */
-        movl    $stub_index, %r11d           /* k: which slot (6 bytes)       */
-        jmp     mockitnow_fast_entry         /* the common fast path (5)      */
+        leaq    mockitnow_fast_answer+32*stub_index(%rip), %r11 /* slot k (7) */
+        jmp     mockitnow_fast_in_place      /* the common fast path (5)      */
         .set    stub_index, stub_index + 1
         .endr
 
-/* The common fast path: saves like the slow path, asks
+/* The common fast path, first its leaf part: the answer in place, if slot
+ * k has one that is this thread's to take (ANSWER_FROM): counted, and the
+ * constant returned to the caller, whose `call` this `ret` matches. rax is
+ * saved until the answer is known. Otherwise r11 becomes k and the framed
+ * part below asks C++. */
+        .def    mockitnow_fast_in_place; .scl 3; .type 32; .endef
+        .p2align 4
+mockitnow_fast_in_place:
+        pushq   %rax                         /* kept for the other way        */
+        ANSWER_FROM %r11, 0, .Lfast_no_answer /* rax = the constant, or miss  */
+        addq    $8, %rsp                     /* drop the saved rax            */
+        ret                                  /* to the caller, answered       */
+.Lfast_no_answer:
+        leaq    mockitnow_fast_answer(%rip), %rax /* answer 0                 */
+        subq    %rax, %r11                   /* 32 * k                        */
+        shrq    $5, %r11                     /* k: the slot index             */
+        popq    %rax                         /* rax back                      */
+        jmp     mockitnow_fast_entry         /* save, ask, restore, go        */
+
+/* The common fast path's framed part: saves like the slow path, asks
  * mockitnow_fast_dispatch(k) where to go (the mock's trampoline or the real
  * body just after the pad), restores and jumps there with the caller's
  * return address on top of the stack, untouched. The entry state is a

@@ -8,6 +8,14 @@
 
 #include "MockItNow/internal/thread_state.h"
 
+// The TEB offset of the slot (gs:, x64), once it is known to be one of the
+// inline ones; 0 until then, or for good if it is not. The Win64 thunk
+// (fentry-x86_64-win64.S) reads the thread's state through it to answer a
+// call in place (src/dispatch.cpp, mockitnow_fast_answer).
+extern "C" {
+unsigned mockitnow_teb_state_offset = 0;
+}
+
 namespace MockItNow {
 namespace internal {
 namespace {
@@ -17,7 +25,15 @@ namespace {
 constexpr DWORD kInlineSlots = 64;
 
 DWORD Slot() {
-  static const DWORD slot = TlsAlloc();
+  static const DWORD slot = [] {
+    const DWORD s = TlsAlloc();
+#if defined(_WIN64)
+    if (s < kInlineSlots)
+      __atomic_store_n(&mockitnow_teb_state_offset, 0x1480 + s * sizeof(void*),
+                       __ATOMIC_RELEASE);
+#endif
+    return s;
+  }();
   return slot;
 }
 
