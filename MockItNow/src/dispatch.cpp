@@ -185,10 +185,13 @@ void ClearAnswer(MockitnowFastAnswer& a) {
 }
 
 // Whether calls of `r` may be answered in place, and with what (`*bits`).
+// The scan of the session's expectations comes last: only a function with
+// a constant default pays it, once per change (the epoch) while its entry
+// is not shared with another site's.
 bool AnswerFits(Session* s, Registration* r, std::uint64_t* bits) {
   ExpectationBase* d = r->default_behaviour.get();
   return d && s->phase() != Phase::kRecord && !s->intercept_all_threads() &&
-         !s->HasExpectationsFor(r) && d->ConstantAnswer(bits);
+         d->ConstantAnswer(bits) && !s->HasExpectationsFor(r);
 }
 
 // Fills `a` for s and r, `session` last; takes it back if a change came

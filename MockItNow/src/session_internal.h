@@ -22,9 +22,9 @@ void ActiveAdd(int delta);
 void FilterAdd(const void* site);
 void FilterRemove(const void* site);
 
-// dispatch.cpp: takes back every answer the fast redirect's entry gives in
-// place for `s` (mockitnow_fast_answer), and has the next call of each
-// fast function decide again. Called for every change that could make such
+// dispatch.cpp: takes back every answer the thunks give in place for `s`
+// (mockitnow_fast_answer, mockitnow_site_answer), and has the next call of
+// each such function decide again. Called for every change that could make such
 // an answer differ from what the trampoline would do: a phase, an
 // expectation added, a default behaviour touched, a registration bound or
 // ended, InterceptAllThreads.
