@@ -194,17 +194,29 @@ bool AnswerFits(Session* s, Registration* r, std::uint64_t* bits) {
          d->ConstantAnswer(bits) && !s->HasExpectationsFor(r);
 }
 
-// Fills `a` for s and r, `session` last; takes it back if a change came
-// meanwhile (a signal handler's, another thread's), which may not have
-// seen it: the next call decides again.
-void PutInPlace(MockitnowFastAnswer& a, Session* s, Registration* r, std::uint64_t bits,
-                unsigned epoch) {
-  a.calls = &r->calls;
-  a.count = &r->default_behaviour->count;
-  a.bits = bits;
+// What `session` holds while one thread fills an entry it has claimed: no
+// thread's session, so the thunks pass it by.
+Session* Claimed() { return reinterpret_cast<Session*>(alignof(Session)); }
+
+// Claims `a` (false: another session holds it, or is filling it: Mockers on
+// two threads may register the same function), fills it for s and r and
+// publishes it with `session`; takes it back if a change came meanwhile (a
+// signal handler's, another thread's) that may not have seen it: the next
+// call decides again. `site`: the hook site the entry answers, if any.
+bool PutInPlace(MockitnowFastAnswer& a, const void** site_field, const void* site, Session* s,
+                Registration* r, std::uint64_t bits, unsigned epoch) {
+  Session* expected = nullptr;
+  if (!__atomic_compare_exchange_n(&a.session, &expected, Claimed(), false, __ATOMIC_ACQ_REL,
+                                   __ATOMIC_RELAXED))
+    return false;
   g_in_place.fetch_add(1);  // seq_cst, as the epoch: see FastAnswersChanged
+  if (site_field) __atomic_store_n(site_field, site, __ATOMIC_RELAXED);
+  __atomic_store_n(&a.calls, &r->calls, __ATOMIC_RELAXED);
+  __atomic_store_n(&a.count, &r->default_behaviour->count, __ATOMIC_RELAXED);
+  __atomic_store_n(&a.bits, bits, __ATOMIC_RELAXED);
   __atomic_store_n(&a.session, s, __ATOMIC_RELEASE);
   if (g_answer_epoch.load() != epoch) ClearAnswer(a);
+  return true;
 }
 
 // On the owner's thread, in its own call of slot k's function (which goes
@@ -218,7 +230,7 @@ void MaybeAnswerInPlace(unsigned k, Session* s, Registration* r) {
   if (g_answer_checked[k].load(std::memory_order_relaxed) == epoch) return;
   g_answer_checked[k].store(epoch, std::memory_order_relaxed);
   std::uint64_t bits = 0;
-  if (AnswerFits(s, r, &bits)) PutInPlace(a, s, r, bits, epoch);
+  if (AnswerFits(s, r, &bits)) PutInPlace(a, nullptr, nullptr, s, r, bits, epoch);
 }
 
 // The hook's path: the same for `site`, r's own hook site (not an alias).
@@ -236,8 +248,9 @@ void MaybeAnswerSiteInPlace(const void* site, Session* s, Registration* r) {
   c.epoch.store(epoch, std::memory_order_relaxed);
   std::uint64_t bits = 0;
   if (!AnswerFits(s, r, &bits)) return;
-  e.site = site;  // read before the session: set before it
-  PutInPlace(e.answer, s, r, bits, epoch);
+  // The site is read before the session: it is set while the entry is
+  // claimed, before the session is published.
+  PutInPlace(e.answer, &e.site, site, s, r, bits, epoch);
 }
 
 }  // namespace
