@@ -163,17 +163,18 @@ static_assert(offsetof(ThreadState, guard) == 0 && offsetof(ThreadState, session
 constexpr bool kAnswersInPlace = false;
 #endif
 constexpr unsigned kAnswers = sizeof mockitnow_fast_answer / sizeof mockitnow_fast_answer[0];
-// Bumped by every change: a slot found unfit is not examined again until
-// something changed (g_answer_checked[k] == g_answer_epoch), so functions
-// with expectations pay nothing per call for the check.
+// Bumped by every change: an entry found unfit is not examined again until
+// something changed (its Examined memo holds the epoch and the site it was
+// examined for), so functions with expectations pay nothing per call for
+// the check.
 std::atomic<unsigned> g_answer_epoch{1};
-std::atomic<unsigned> g_answer_checked[kAnswers];
-constexpr unsigned kSiteAnswers = sizeof mockitnow_site_answer / sizeof mockitnow_site_answer[0];
-struct SiteChecked {
-  std::atomic<const void*> site{nullptr};
+struct Examined {
+  std::atomic<const void*> site{nullptr};  // null for a fast stub's slot
   std::atomic<unsigned> epoch{0};
 };
-SiteChecked g_site_checked[kSiteAnswers];
+Examined g_slot_examined[kAnswers];
+constexpr unsigned kSiteAnswers = sizeof mockitnow_site_answer / sizeof mockitnow_site_answer[0];
+Examined g_site_examined[kSiteAnswers];
 
 // How many answers are in place, so that a change (one per recorded call,
 // say) scans the tables only when there is something to take back.
@@ -198,17 +199,18 @@ bool AnswerFits(Session* s, Registration* r, std::uint64_t* bits) {
 // thread's session, so the thunks pass it by.
 Session* Claimed() { return reinterpret_cast<Session*>(alignof(Session)); }
 
-// Claims `a` (false: another session holds it, or is filling it: Mockers on
-// two threads may register the same function), fills it for s and r and
-// publishes it with `session`; takes it back if a change came meanwhile (a
-// signal handler's, another thread's) that may not have seen it: the next
-// call decides again. `site`: the hook site the entry answers, if any.
-bool PutInPlace(MockitnowFastAnswer& a, const void** site_field, const void* site, Session* s,
+// Claims `a` (nothing happens if another session holds it, or is filling
+// it: Mockers on two threads may register the same function), fills it for
+// s and r and publishes it with `session`; takes it back if a change came
+// meanwhile (a signal handler's, another thread's) that may not have seen
+// it: the next call decides again. `site`: the hook site the entry answers,
+// if any.
+void PutInPlace(MockitnowFastAnswer& a, const void** site_field, const void* site, Session* s,
                 Registration* r, std::uint64_t bits, unsigned epoch) {
   Session* expected = nullptr;
   if (!__atomic_compare_exchange_n(&a.session, &expected, Claimed(), false, __ATOMIC_ACQ_REL,
                                    __ATOMIC_RELAXED))
-    return false;
+    return;
   g_in_place.fetch_add(1);  // seq_cst, as the epoch: see FastAnswersChanged
   if (site_field) __atomic_store_n(site_field, site, __ATOMIC_RELAXED);
   __atomic_store_n(&a.calls, &r->calls, __ATOMIC_RELAXED);
@@ -216,41 +218,39 @@ bool PutInPlace(MockitnowFastAnswer& a, const void** site_field, const void* sit
   __atomic_store_n(&a.bits, bits, __ATOMIC_RELAXED);
   __atomic_store_n(&a.session, s, __ATOMIC_RELEASE);
   if (g_answer_epoch.load() != epoch) ClearAnswer(a);
-  return true;
 }
 
-// On the owner's thread, in its own call of slot k's function (which goes
-// on the ordinary way): puts the answer in place when it stands for what
-// the trampoline would do.
+// On the owner's thread, in its own call of r's function (which goes on the
+// ordinary way): puts the answer in place in `a` when it stands for what
+// the trampoline would do, unless `a` is taken or was examined for `site`
+// since the last change (`memo`).
+void MaybePutInPlace(MockitnowFastAnswer& a, Examined& memo, const void** site_field,
+                     const void* site, Session* s, Registration* r) {
+  if (__atomic_load_n(&a.session, __ATOMIC_ACQUIRE)) return;  // taken
+  const unsigned epoch = g_answer_epoch.load(std::memory_order_acquire);
+  if (memo.epoch.load(std::memory_order_relaxed) == epoch &&
+      memo.site.load(std::memory_order_relaxed) == site)
+    return;
+  memo.site.store(site, std::memory_order_relaxed);
+  memo.epoch.store(epoch, std::memory_order_relaxed);
+  std::uint64_t bits = 0;
+  if (AnswerFits(s, r, &bits)) PutInPlace(a, site_field, site, s, r, bits, epoch);
+}
+
+// The fast entry's path: slot k's answer.
 void MaybeAnswerInPlace(unsigned k, Session* s, Registration* r) {
   if (!kAnswersInPlace || k >= kAnswers) return;
-  MockitnowFastAnswer& a = mockitnow_fast_answer[k];
-  if (__atomic_load_n(&a.session, __ATOMIC_ACQUIRE)) return;  // another session's
-  const unsigned epoch = g_answer_epoch.load(std::memory_order_acquire);
-  if (g_answer_checked[k].load(std::memory_order_relaxed) == epoch) return;
-  g_answer_checked[k].store(epoch, std::memory_order_relaxed);
-  std::uint64_t bits = 0;
-  if (AnswerFits(s, r, &bits)) PutInPlace(a, nullptr, nullptr, s, r, bits, epoch);
+  MaybePutInPlace(mockitnow_fast_answer[k], g_slot_examined[k], nullptr, nullptr, s, r);
 }
 
-// The hook's path: the same for `site`, r's own hook site (not an alias).
+// The hook's path: the entry of `site`, r's own hook site (not an alias).
+// The thunk reads the entry's site before its session: the site is set
+// while the entry is claimed, before the session is published.
 void MaybeAnswerSiteInPlace(const void* site, Session* s, Registration* r) {
   if (!kAnswersInPlace || site != r->site) return;
   const unsigned i = (reinterpret_cast<std::uintptr_t>(site) >> 4) % kSiteAnswers;
   MockitnowSiteAnswer& e = mockitnow_site_answer[i];
-  if (__atomic_load_n(&e.answer.session, __ATOMIC_ACQUIRE)) return;  // taken
-  const unsigned epoch = g_answer_epoch.load(std::memory_order_acquire);
-  SiteChecked& c = g_site_checked[i];
-  if (c.epoch.load(std::memory_order_relaxed) == epoch &&
-      c.site.load(std::memory_order_relaxed) == site)
-    return;
-  c.site.store(site, std::memory_order_relaxed);
-  c.epoch.store(epoch, std::memory_order_relaxed);
-  std::uint64_t bits = 0;
-  if (!AnswerFits(s, r, &bits)) return;
-  // The site is read before the session: it is set while the entry is
-  // claimed, before the session is published.
-  PutInPlace(e.answer, &e.site, site, s, r, bits, epoch);
+  MaybePutInPlace(e.answer, g_site_examined[i], &e.site, site, s, r);
 }
 
 }  // namespace

@@ -143,6 +143,22 @@
         movq    \off+24(\a), %rax            /* the constant, widened         */
         .endm
 
+/* RETURN_ANSWER miss: the tail of an answer in place, the caller's rax
+ * pushed before ANSWER_FROM and still on top: drop it and return with the
+ * answer in rax (into the landing from the hook, to the caller from the
+ * fast entry); then \miss, ANSWER_FROM's way out, which pops rax back and
+ * goes on into the ordinary path that follows the macro. */
+        .macro  RETURN_ANSWER miss
+        .cfi_remember_state
+        addq    $8, %rsp                     /* drop the saved rax            */
+        .cfi_adjust_cfa_offset -8
+        ret                                  /* answered                      */
+        .cfi_restore_state
+\miss\():
+        popq    %rax                         /* the caller's rax back         */
+        .cfi_adjust_cfa_offset -8
+        .endm
+
         .text
         .globl  __fentry__
         .type   __fentry__, @function
@@ -185,14 +201,7 @@ __fentry__:
         ANSWER_FROM %r11, 8, .Lslow_pop      /* rax = the constant, or miss   */
         leaq    mockitnow_answer_landing(%rip), %r11
         movq    %r11, 8(%rsp)                /* return there, not to the body */
-        .cfi_remember_state
-        addq    $8, %rsp                     /* drop the saved rax            */
-        .cfi_adjust_cfa_offset -8
-        ret                                  /* to the landing, answered      */
-        .cfi_restore_state
-.Lslow_pop:
-        popq    %rax                         /* the caller's rax back         */
-        .cfi_adjust_cfa_offset -8
+        RETURN_ANSWER .Lslow_pop             /* answered, or rax back: on     */
 
 .Lslow:
         ENTER_AND_SAVE
@@ -312,14 +321,7 @@ mockitnow_fast_entry:
         pushq   %rax                         /* varargs count: kept for now   */
         .cfi_adjust_cfa_offset 8
         ANSWER_FROM %r11, 0, .Lfast_no_answer /* rax = the constant, or miss  */
-        .cfi_remember_state
-        addq    $8, %rsp                     /* drop the saved rax            */
-        .cfi_adjust_cfa_offset -8
-        ret                                  /* to the caller, answered       */
-        .cfi_restore_state
-.Lfast_no_answer:
-        popq    %rax                         /* the caller's rax back         */
-        .cfi_adjust_cfa_offset -8
+        RETURN_ANSWER .Lfast_no_answer       /* answered, or rax back: on     */
         ENTER                                /* rbp frame, aligned block      */
         SAVE_GPRS                            /* rax is saved: free from here  */
         leaq    mockitnow_fast_answer(%rip), %rax /* answer 0                 */
