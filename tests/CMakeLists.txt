@@ -327,6 +327,18 @@ if(MOCKITNOW_FUZZ)
   set_tests_properties(fuzz.match_and_print PROPERTIES LABELS fuzz TIMEOUT 300)
 endif()
 
+# The i386 toolchain file's guess of the compiler (gcc needs -fno-pie and
+# -no-pie there): with no compiler named, and with CC naming one.
+if(CMAKE_TOOLCHAIN_FILE MATCHES "i386-linux\\.cmake$")
+  add_test(NAME toolchain.i386_flags_fit_the_compiler_cmake_finds
+    COMMAND ${CMAKE_COMMAND} -DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE}
+            -DPROBE=${CMAKE_CURRENT_SOURCE_DIR}/toolchain_probe
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/toolchain_probe
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckToolchainChoice.cmake)
+  set_tests_properties(toolchain.i386_flags_fit_the_compiler_cmake_finds PROPERTIES
+    LABELS unit TIMEOUT 300)
+endif()
+
 # Without a harness a failure goes to stderr and the process exits non-zero.
 add_executable(no_harness no_harness.cpp)
 target_link_libraries(no_harness PRIVATE mockitnow_cut MockItNow::MockItNow)

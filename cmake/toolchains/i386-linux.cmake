@@ -6,7 +6,8 @@
 # one) and qemu-user: this VM cannot exec 32-bit binaries itself, so tests
 # run under qemu-i386 as CMake's crosscompiling emulator, which ctest, add_test
 # and gtest_discover_tests all honour. The compilers are chosen by the preset
-# (CMAKE_C_COMPILER / CMAKE_CXX_COMPILER), not here.
+# (CMAKE_C_COMPILER / CMAKE_CXX_COMPILER), CC / CXX or CMake's default, not
+# here.
 set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_SYSTEM_PROCESSOR i686)
 set(CMAKE_LIBRARY_ARCHITECTURE i386-linux-gnu)
@@ -24,9 +25,38 @@ endforeach()
 # Clang keeps its PIE default: it emits a plain PC32 call to __fentry__ and
 # the thunk has a PIC variant, so that combination is exercised too.
 # (The toolchain file runs before compiler detection, so the check is on the
-# chosen compiler's name.)
-if(CMAKE_C_COMPILER MATCHES "(^|/)([^/]*-)?gcc(-[0-9.]+)?$" OR
-   CMAKE_CXX_COMPILER MATCHES "(^|/)([^/]*-)?g\\+\\+(-[0-9.]+)?$")
+# name of the compiler CMake is about to choose: CMAKE_<LANG>_COMPILER as the
+# preset or command line gives it, else CC / CXX, else cc / c++, which CMake
+# tries first; followed through its links, since Debian's cc and c++ are
+# links to gcc and g++ unless clang was made the default.)
+function(_mockitnow_chosen_compiler lang env default out)
+  set(compiler "${CMAKE_${lang}_COMPILER}")
+  if(NOT compiler)
+    set(compiler "$ENV{${env}}")
+    separate_arguments(compiler UNIX_COMMAND "${compiler}")  # "gcc -m32": the compiler
+    if(compiler)
+      list(GET compiler 0 compiler)
+    endif()
+  endif()
+  if(NOT compiler)
+    set(compiler ${default})
+  endif()
+  if(NOT IS_ABSOLUTE "${compiler}")
+    find_program(_mockitnow_compiler_path NAMES ${compiler})
+    if(_mockitnow_compiler_path)
+      set(compiler "${_mockitnow_compiler_path}")
+    endif()
+    unset(_mockitnow_compiler_path CACHE)
+  endif()
+  if(IS_ABSOLUTE "${compiler}")
+    file(REAL_PATH "${compiler}" compiler)
+  endif()
+  set(${out} "${compiler}" PARENT_SCOPE)
+endfunction()
+_mockitnow_chosen_compiler(C CC cc _mockitnow_cc)
+_mockitnow_chosen_compiler(CXX CXX c++ _mockitnow_cxx)
+if(_mockitnow_cc MATCHES "(^|/)([^/]*-)?gcc(-[0-9.]+)?$" OR
+   _mockitnow_cxx MATCHES "(^|/)([^/]*-)?g\\+\\+(-[0-9.]+)?$")
   foreach(_lang C CXX ASM)
     string(APPEND CMAKE_${_lang}_FLAGS_INIT " -fno-pie")
   endforeach()
