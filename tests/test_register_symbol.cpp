@@ -190,7 +190,20 @@ TEST(RegisterSymbol, AStaticFunctionWithARegisterConventionIsRefusedOnI386) {
     EXPECT_TRUE(Contains(msg, "regs_add(int, int) in " + kA +
                                   " receives parameter 1 in a register"))
         << msg;
-    EXPECT_TRUE(Contains(msg, "Take its address in its file")) << msg;
+    EXPECT_TRUE(Contains(msg, "take its address in its file")) << msg;
+#if defined(__i386__) && !defined(__clang__)
+    // gcc's convention for it is regparm(3): a signature that says so is
+    // taken, and the arguments are read from eax and edx as it is called.
+    EXPECT_TRUE(Contains(msg, "REGISTER_SYMBOL(int __attribute__((regparm(3)))(int)")) << msg;
+    auto add = REGISTER_SYMBOL(int __attribute__((regparm(3)))(int, int), "regs_add");
+    MOCKITNOW_EXPECT_CALL(*add.Function()).With(1, 2).Return(9);
+    EXPECT_EQ(SymA::RegsAdd(1, 2), 9);
+    auto spy = SPY(*add.Function());
+    EXPECT_EQ(SymA::RegsAdd(30, 4), 34);  // the spy calls the original
+    ASSERT_EQ(spy.CallCount(), 1u);
+    EXPECT_EQ(spy.Arg<0>(0), 30);
+    EXPECT_EQ(spy.Arg<1>(0), 4);
+#endif
   } else {
     REGISTER_SYMBOL(int(int, int), "regs_add").DefaultReturn(9);
     EXPECT_EQ(SymA::RegsAdd(1, 2), 9);

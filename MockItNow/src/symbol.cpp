@@ -330,8 +330,11 @@ void CheckSignature(const std::string& where, const SignatureInfo& sig, Candidat
         " in a register (its debug information says so): the optimiser gave this "
         "function, which only its own file calls, a register convention of its own "
         "(i386: gcc regparm(3), clang fastcc), so a mock of the signature given would "
-        "read the wrong arguments. Take its address in its file (a function whose "
-        "address escapes keeps the standard convention) or give it external linkage");
+        "read the wrong arguments. With gcc, give the signature that convention: "
+        "REGISTER_SYMBOL(int __attribute__((regparm(3)))(int), \"name\") is called as "
+        "the function is (clang's fastcc has no attribute that always matches it). Or "
+        "take its address in its file (a function whose address escapes keeps the "
+        "standard convention) or give it external linkage");
   }
   if (debug.call_changed) {
     throw UsageError(where + Describe(found) +
