@@ -106,6 +106,7 @@ TEST(Messages, MissingBareRecordedCallNamesItsPositionInTheBlock) {
                 "  Called 0 time(s), expected 1");
 }
 
+// Each call past the last expected one says which call it is.
 TEST(Messages, TooManyCalls) {
   CollectFailures c;
   int line = 0;
@@ -119,15 +120,17 @@ TEST(Messages, TooManyCalls) {
     REPLAY {
       Basics::Twice(4);
       Basics::Twice(4);
+      Basics::Twice(6);
     }
   }
-  ASSERT_EQ(c.failures.size(), 1u) << c.All();
+  ASSERT_EQ(c.failures.size(), 2u) << c.All();
   EXPECT_EQ(c.failures[0].kind, Kind::kTooManyCalls);
-  EXPECT_EQ(Msg(c, 0),
-            "Too many calls to Basics::Twice(int)\n"
-            "  Arguments: (4)\n"
-            "  Expected 1 call(s); this is call 2 (last expectation recorded at FILE:" +
-                L(line) + ")");
+  for (int i : {0, 1})
+    EXPECT_EQ(Msg(c, i),
+              "Too many calls to Basics::Twice(int)\n"
+              "  Arguments: (" + std::string(i ? "6" : "4") + ")\n"
+              "  Expected 1 call(s); this is call " + std::to_string(i + 2) +
+                  " (last expectation recorded at FILE:" + L(line) + ")");
 }
 
 TEST(Messages, WrongOrder) {

@@ -1,6 +1,7 @@
 // The text of every failure a call or a Mocker's end can cause. Golden
 // tests (tests/test_messages.cpp) pin their wording; the selector
 // (expectations.cpp) decides which one applies.
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -39,7 +40,10 @@ std::string TooManyCallsText(const Registration* reg, const std::string& actual,
   std::ostringstream m;
   m << "Too many calls to " << reg->name << "\n"
     << "  Arguments: " << actual << "\n"
-    << "  Expected " << expected_calls << " call(s); this is call " << (expected_calls + 1)
+    << "  Expected " << expected_calls << " call(s); this is call "
+    // Every call counts (the trampoline counted this one): the second call
+    // too many is call N + 2, not N + 1 again.
+    << std::max(reg->calls, expected_calls + 1)
     << " (last expectation recorded at " << last.Where() << ")";
   return m.str();
 }
