@@ -1,9 +1,10 @@
 # The i386 toolchain file decides gcc's flags before CMake has found a
 # compiler, so it must guess the compiler CMake will find. A user who names
 # none (the README's `cmake --toolchain .../i386-linux.cmake`) gets cc and
-# c++, which are gcc on Debian. Configures tests/toolchain_probe three ways
+# c++, which are gcc on Debian. Configures tests/toolchain_probe three or four ways
 # and lets the probe check the flags against the compiler it got: no
-# compiler named, CC/CXX naming clang, and CC/CXX naming gcc.
+# compiler named, CC/CXX naming clang, CC/CXX naming gcc, and (where it is
+# installed) ccache's link named gcc.
 #   cmake -DTOOLCHAIN=<file> -DPROBE=<dir> -DWORK_DIR=<dir> -P CheckToolchainChoice.cmake
 cmake_minimum_required(VERSION 3.20)
 function(probe name expected_id)
@@ -30,3 +31,9 @@ else()
 endif()
 probe(cc_is_clang Clang CC=clang CXX=clang++)
 probe(cc_is_gcc GNU CC=gcc CXX=g++)
+# A compiler cache's link named gcc (Debian's ccache package) leads to ccache.
+if(EXISTS /usr/lib/ccache/gcc AND EXISTS /usr/lib/ccache/g++)
+  probe(cc_is_a_ccache_link GNU CC=/usr/lib/ccache/gcc CXX=/usr/lib/ccache/g++)
+else()
+  message(STATUS "cc_is_a_ccache_link: not run, /usr/lib/ccache/gcc is not installed")
+endif()
