@@ -7,7 +7,8 @@
 #   idle       -pg -mfentry                              (BM_Idle, BM_ActiveUnmocked)
 #   patch      -fpatchable-function-entry=5 (PATCHABLE)  (BM_IdlePatchable)
 #   mocked     -pg -mfentry                              (BM_MockedReturn, BM_Replay*, BM_Spy)
-#   fast       PATCHABLE, registered with SetFastRedirect (BM_MockedReturnFast)
+#   fast       PATCHABLE, registered with SetFastRedirect (BM_MockedReturnFast,
+#              BM_ReplayStrictFast)
 # The workload (src/workload.cpp) is compiled four times the same way, plus
 # -finstrument-functions with empty hooks (src/cyg_hooks.cpp, uninstrumented).
 # The peers (src/peer_*.cpp, uninstrumented): Google Mock, HippoMocks and

@@ -41,10 +41,10 @@ GOALS = [
 
 # The other mocking libraries, measured in the same run (bench/src/peer_*.cpp
 # and bench_main.cpp), and the MockItNow figures compared with each of them.
-PEERS = ["BM_HippoMocksFree", "BM_HippoMocksInterface", "BM_Trompeloeil",
-         "BM_GMockNiceOnCall", "BM_GMock"]
+PEERS = ["BM_HippoMocksFree", "BM_HippoMocksInterface", "BM_HippoMocksReplay/10000",
+         "BM_Trompeloeil", "BM_GMockNiceOnCall", "BM_GMock"]
 MOCKITNOW = ["BM_MockedReturnFast", "BM_MockedReturn", "BM_ReplayStrict",
-             "BM_ReplayIgnoreArgs", "BM_Spy"]
+             "BM_ReplayStrictFast", "BM_ReplayIgnoreArgs", "BM_Spy"]
 
 # Second ratio column: what else a figure is compared with.
 SECOND = {
@@ -53,14 +53,20 @@ SECOND = {
     "BM_Workload/patchable_default_policy": ["BM_Workload/patchable"],
     # A mocked call under four callers against the same chain unmocked.
     "BM_MockedReturnDeep": ["BM_PlainDeep", "BM_MockedReturn"],
+    # A replayed call with its return paired (the fast redirect) against the
+    # default form, and against the fast form's constant answer.
+    "BM_ReplayStrictFast": ["BM_ReplayStrict", "BM_MockedReturnFast"],
+    # HippoMocks' expectations scan the whole list: quadratic in N.
+    "BM_HippoMocksReplay/10000": ["BM_HippoMocksReplay/1000"],
 }
 
 ORDER = [
     "BM_Plain", "BM_IdlePatchable", "BM_Idle", "BM_ActiveUnmocked",
     "BM_ActiveUnmocked_1reg", "BM_Virtual", "BM_MockedReturn", "BM_ReplayStrict",
-    "BM_ReplayIgnoreArgs", "BM_Spy", "BM_MockedReturnFast", "BM_PlainDeep",
-    "BM_MockedReturnDeep", "BM_HippoMocksFree",
-    "BM_HippoMocksInterface", "BM_Trompeloeil", "BM_GMockNiceOnCall", "BM_GMock",
+    "BM_ReplayIgnoreArgs", "BM_Spy", "BM_MockedReturnFast", "BM_ReplayStrictFast",
+    "BM_PlainDeep", "BM_MockedReturnDeep", "BM_HippoMocksFree",
+    "BM_HippoMocksInterface", "BM_HippoMocksReplay/1000", "BM_HippoMocksReplay/10000",
+    "BM_Trompeloeil", "BM_GMockNiceOnCall", "BM_GMock",
 ]
 
 
@@ -101,6 +107,15 @@ def load(path):
     return data.get("context", {}), figures
 
 
+# Left out of the charts (they stay in the tables): a quadratic peer's
+# figures are 4-5 decades above the rest and would flatten every bar.
+CHART_SKIP = ("BM_HippoMocksReplay/",)
+
+
+def charted(names):
+    return [n for n in names if not n.startswith(CHART_SKIP)]
+
+
 def ordered_names(figures):
     names = [n for n in ORDER if n in figures]
     names += sorted(n for n in figures if n.startswith("BM_Workload/"))
@@ -139,6 +154,12 @@ def rows(figures):
     return out
 
 
+def ratio_text(r):
+    """Three decimals, or three significant digits below 0.01 (a quadratic
+    peer's ratio would print as 0.000)."""
+    return "%.3f" % r if r >= 0.01 else "%.3g" % r
+
+
 def peer_table(figures):
     """Rows: each MockItNow figure; columns: its ratio to each peer (x < 1:
     MockItNow is faster). Only benchmarks present in this run."""
@@ -148,7 +169,7 @@ def peer_table(figures):
     body = []
     for m in ours:
         v = figures[m]["ns"]
-        body.append([m, fmt_ns(v)] + ["%.3f" % (v / figures[p]["ns"]) for p in peers])
+        body.append([m, fmt_ns(v)] + [ratio_text(v / figures[p]["ns"]) for p in peers])
     body.append(["(peer median)", ""] + [fmt_ns(figures[p]["ns"]) for p in peers])
     return head, body
 
@@ -180,7 +201,7 @@ def text_bars(figures, width=40):
     plain = figures.get(PLAIN, {}).get("ns")
     if not plain:
         return ""
-    names = [n for n in ordered_names(figures) if not n.startswith("BM_Workload/")]
+    names = [n for n in charted(ordered_names(figures)) if not n.startswith("BM_Workload/")]
     top = max(figures[n]["ns"] / plain for n in names)
     span = math.log10(max(top, 10))
     lines = []
@@ -203,7 +224,7 @@ def svg(figures, path):
     plain = figures[PLAIN]["ns"]
     wplain = figures.get("BM_Workload/plain", {}).get("ns")
     items = []
-    for n in ordered_names(figures):
+    for n in charted(ordered_names(figures)):
         if n.startswith("BM_Workload/"):
             if wplain:
                 items.append((n + " (vs Workload/plain)", figures[n]["ns"] / wplain))

@@ -42,8 +42,9 @@ run("configure" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/bench -B ${WORK_DIR} -DCMAKE_B
     -DCMAKE_C_COMPILER_LAUNCHER=${LAUNCHER} -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
 run("build" ${CMAKE_COMMAND} --build ${WORK_DIR} -j2)
 
-set(names BM_MockedReturn BM_MockedReturnFast BM_MockedReturnDeep BM_ReplayStrict BM_ReplayIgnoreArgs BM_Spy
-          BM_GMock BM_GMockNiceOnCall BM_HippoMocksFree BM_HippoMocksInterface BM_Trompeloeil)
+set(names BM_MockedReturn BM_MockedReturnFast BM_MockedReturnDeep BM_ReplayStrict BM_ReplayStrictFast
+          BM_ReplayIgnoreArgs BM_Spy BM_GMock BM_GMockNiceOnCall BM_HippoMocksFree
+          BM_HippoMocksInterface BM_HippoMocksReplay BM_Trompeloeil)
 list(JOIN names "|" filter)
 set(json ${WORK_DIR}/smoke.json)
 run("the benchmarks" ${WORK_DIR}/mockitnow_bench "--benchmark_filter=^(${filter})(/|$)"

@@ -162,18 +162,21 @@ struct CountFailures : MockItNow::Reporter {
 };
 
 // REPLAY of kReplayCalls recorded calls; manual time = replay only, per call.
+// F and `fast`: as in MockedReturn.
+template <int (*F)(int) = &Subject_mocked>
 void Replay(benchmark::State& state, bool ignore_args, int calls = kReplayCalls,
-            bool ordered = true) {
+            bool ordered = true, bool fast = false) {
   unsigned long long allocs = 0;
   CountFailures failures;
   MockItNow::Reporter* previous = MockItNow::SetReporter(&failures);
   for (auto _ : state) {
     MockItNow::Mocker mocker;
-    mocker.Register(&Subject_mocked, "Subject_mocked");
+    mocker.SetFastRedirect(fast);
+    mocker.Register(F, "Replayed");
     mocker.SetOrdered(ordered);
     MOCKITNOW_RECORD {
       for (int i = 0; i < calls; ++i) {
-        Subject_mocked(i);
+        F(i);
         if (ignore_args) MOCKITNOW_LAST_CALL().IgnoreArgs();
       }
     }
@@ -181,7 +184,7 @@ void Replay(benchmark::State& state, bool ignore_args, int calls = kReplayCalls,
     const double t0 = ThreadSeconds();
     MOCKITNOW_REPLAY {  // its end verifies the whole recording
       for (int i = 0; i < calls; ++i) {
-        int r = Subject_mocked(ignore_args ? -i : i);
+        int r = F(ignore_args ? -i : i);
         benchmark::DoNotOptimize(r);
       }
     }
@@ -197,6 +200,14 @@ void Replay(benchmark::State& state, bool ignore_args, int calls = kReplayCalls,
 void BM_ReplayStrict(benchmark::State& state) { Replay(state, false); }
 void BM_ReplayIgnoreArgs(benchmark::State& state) { Replay(state, true); }
 BENCHMARK(BM_ReplayStrict)->UseManualTime()->Iterations(kCycleIterations);
+// Extra: the same replay over a PATCHABLE pad registered with
+// SetFastRedirect(true), whose return is paired: BM_ReplayStrict less this
+// is what the unpaired return of the default mode costs a replayed call,
+// and this less BM_MockedReturnFast is the replay's own C++ path.
+void BM_ReplayStrictFast(benchmark::State& state) {
+  Replay<&Subject_fast>(state, false, kReplayCalls, true, true);
+}
+BENCHMARK(BM_ReplayStrictFast)->UseManualTime()->Iterations(kCycleIterations);
 BENCHMARK(BM_ReplayIgnoreArgs)->UseManualTime()->Iterations(kCycleIterations);
 // Extra: per-call replay cost against the recording's length (linear replay
 // = a flat line), ordered (the default) and SetOrdered(false).

@@ -8,6 +8,11 @@
 //                           when in reach, else 14 bytes).
 //   BM_HippoMocksInterface  OnCall(mock, Service::Compute).Return(42) on a
 //                           mock built from an interface (a fake vtable).
+//   BM_HippoMocksReplay/N   ExpectCallFunc(f).With(i).Return(i) for N
+//                           calls, then the N calls in that order, per call
+//                           (CPU time of the calls alone, as
+//                           BM_ReplayStrict): HippoMocks' form of what a
+//                           MockItNow RECORD/REPLAY block does.
 //
 // The free function lives in peer_subject.cpp, uninstrumented, aligned to
 // 16 bytes so that even the 14-byte patch stays inside its own slot. Both
@@ -15,6 +20,8 @@
 // HippoMocks that did not patch (or an -O2 caller that saw through the
 // call) is an error, not a fast figure.
 #include <benchmark/benchmark.h>
+
+#include <time.h>
 
 #include <HippoMocks/hippomocks.h>
 
@@ -64,5 +71,34 @@ void BM_HippoMocksInterface(benchmark::State& state) {
   if (x != 42) state.SkipWithError("the HippoMocks interface mock did not return 42");
 }
 BENCHMARK(BM_HippoMocksInterface);
+
+double ThreadSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void BM_HippoMocksReplay(benchmark::State& state) {
+  const int calls = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    MockRepository mocks;
+    for (int i = 0; i < calls; ++i) mocks.ExpectCallFunc(Subject_hippo).With(i).Return(i + 1);
+    long long sum = 0;
+    const double t0 = ThreadSeconds();
+    for (int i = 0; i < calls; ++i) {
+      int r = Subject_hippo(i);
+      benchmark::DoNotOptimize(r);
+      sum += r;
+    }
+    const double t1 = ThreadSeconds();
+    state.SetIterationTime((t1 - t0) / calls);
+    // Every call answered by its own expectation: sum of 1..calls.
+    if (sum != static_cast<long long>(calls) * (calls + 1) / 2) {
+      state.SkipWithError("HippoMocks did not answer every call from its expectation");
+      return;
+    }
+  }
+}
+BENCHMARK(BM_HippoMocksReplay)->UseManualTime()->Iterations(3)->Arg(1000)->Arg(10000);
 
 }  // namespace
