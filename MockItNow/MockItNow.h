@@ -126,7 +126,7 @@
 // Inside RECORD: expect `call` and make it return `value` in REPLAY.
 //   EXPECT_RETURN(config.Get("port"), 8080).Times(2);
 #define MOCKITNOW_EXPECT_RETURN(call, ...)                                       \
-  ::MockItNow::internal::RecordCall<decltype(call)>(                             \
+  ::MockItNow::internal::RecordCall(                                             \
       __FILE__, __LINE__, #call, [&]() -> decltype(auto) { return call; })       \
       .Return(__VA_ARGS__)
 
@@ -138,7 +138,7 @@
 
 // Inside RECORD: expect `call` and run the real function when it is replayed.
 #define MOCKITNOW_EXPECT_CALL_THROUGH(call)                                      \
-  ::MockItNow::internal::RecordCall<decltype(call)>(                             \
+  ::MockItNow::internal::RecordCall(                                             \
       __FILE__, __LINE__, #call, [&]() -> decltype(auto) { return call; })       \
       .CallOriginal()
 

@@ -197,8 +197,10 @@ namespace internal {
 
 Mocker& CurrentMocker(const char* what, const char* file, int line);
 
-// EXPECT_RETURN: runs the call in RECORD and returns its handle.
-template <class R, class Fn>
+// EXPECT_RETURN: runs the call in RECORD and returns its handle. R comes
+// from the macro's lambda, not from decltype(call): a lambda written inside
+// the call (a predicate given to That) may not appear in decltype in C++17.
+template <class Fn, class R = std::invoke_result_t<Fn&>>
 TypedCallHandle<R> RecordCall(const char* file, int line, const char* text, Fn&& fn) {
   RecordScopeState* st = BeginRecordScope("EXPECT_RETURN", file, line, text);
   if (!st) return TypedCallHandle<R>(nullptr);

@@ -187,7 +187,7 @@ set(MOCKITNOW_CUT_params cut/params.cpp cut/params_callers.cpp)
 set(MOCKITNOW_CUT_direct_api cut/direct_api.cpp cut/direct_api_callers.cpp)
 set(MOCKITNOW_CUT_spy cut/spy.cpp cut/spy_callers.cpp)
 set(MOCKITNOW_CUT_exceptions cut/exceptions.cpp cut/exceptions_callers.cpp
-                             cut/exceptions_same_tu.cpp)
+                             cut/exceptions_same_tu.cpp cut/jumps.c)
 set(MOCKITNOW_CUT_threads cut/threads.cpp cut/threads_callers.cpp)
 # One-file library, C++ and C: helpers and their callers in the same file,
 # under mockitnow_instrument()'s default inlining policy.

@@ -3,7 +3,13 @@
 #include <stdexcept>
 #include <string>
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <future>
+
 #include "cut/exceptions.h"
+#include "cut/jumps.h"
 #include "test_support.h"
 
 using mockitnow_test::CollectFailures;
@@ -187,4 +193,81 @@ TEST(Exceptions, SameTuMockableCalleeThrowsThroughItsCaller) {
 #else
   EXPECT_EQ(Exc::g_unwound - unwound, 1);
 #endif
+}
+
+// ---- longjmp out of a mock ---------------------------------------------------
+// C error handling (Lua's lua_pcall / luaL_error, libpng's png_error) leaves
+// frames by longjmp: a mock that raises such an error, or a real body called
+// through that does, never returns through MockItNow's trampoline, whose
+// destructors would lower the guard. MockItNow undoes what such a call left
+// at its next entry on the thread; the mock keeps answering.
+
+namespace {
+int RaiseOnNegative(int x) {
+  if (x < 0) jmp_raise(-x);
+  return 100 + x;
+}
+// jmp_leaf, mocked with RaiseOnNegative, called under jmp_protected with
+// -code: the mock raises, and its frames are left by longjmp.
+void LeaveTheMock(int code) {
+  int status = 0;
+  EXPECT_EQ(jmp_protected(jmp_leaf_caller, -code, &status), -1);
+  EXPECT_EQ(status, code);
+}
+}  // namespace
+
+TEST(Longjmp, AMockLeftByLongjmpStaysAMock) {
+  MockItNow::Mocker mocker;
+  REGISTER(jmp_leaf).DefaultInvoke(RaiseOnNegative);
+  LeaveTheMock(7);
+  LeaveTheMock(8);  // the same call again, through the same frames
+  int status = -1;
+  EXPECT_EQ(jmp_protected(jmp_leaf_caller, 4, &status), 105);
+  EXPECT_EQ(status, 0);
+  EXPECT_EQ(jmp_leaf_caller(5), 106);  // from a shallower frame
+  EXPECT_EQ(jmp_deep_caller(8, 2), 103);  // from below the left calls' frames
+  EXPECT_EQ(mocker.CallCount(&jmp_leaf), 5u);
+}
+
+TEST(Longjmp, TheNextMockerIsNotBypassed) {
+  {
+    MockItNow::Mocker mocker;
+    REGISTER(jmp_leaf).DefaultInvoke(RaiseOnNegative);
+    LeaveTheMock(3);
+  }
+  MockItNow::Mocker mocker;
+  REGISTER(jmp_leaf).DefaultReturn(9);
+  EXPECT_EQ(jmp_leaf_caller(1), 10);
+  EXPECT_EQ(mocker.CallCount(&jmp_leaf), 1u);
+}
+
+TEST(Longjmp, ARealBodyCalledThroughRaises) {
+  MockItNow::Mocker mocker;
+  auto spy = SPY(jmp_checked);
+  REGISTER(jmp_leaf).DefaultReturn(50);
+  int status = 0;
+  EXPECT_EQ(jmp_protected(jmp_checked_caller, -4, &status), -1);
+  EXPECT_EQ(status, -4);
+  EXPECT_EQ(jmp_protected(jmp_checked_caller, 6, &status), 7);
+  EXPECT_EQ(spy.CallCount(), 2u);
+  EXPECT_EQ(jmp_leaf_caller(0), 51);
+}
+
+// InterceptAllThreads: the left call held the session's mutex; other
+// threads' mocked calls wait for it until this thread's next entry gives it
+// back.
+TEST(Longjmp, TheSessionLockIsGivenBack) {
+  MockItNow::Mocker mocker;
+  mocker.InterceptAllThreads(true);
+  REGISTER(jmp_leaf).DefaultInvoke(RaiseOnNegative);
+  LeaveTheMock(2);
+  EXPECT_EQ(jmp_leaf_caller(1), 102);
+  auto other = std::async(std::launch::async, [] { return jmp_leaf_caller(3); });
+  if (other.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+    ADD_FAILURE() << "another thread's mocked call still waits for the session's lock";
+    std::fflush(stdout);
+    std::_Exit(1);  // that thread cannot be joined
+  }
+  EXPECT_EQ(other.get(), 104);
+  EXPECT_EQ(mocker.CallCount(&jmp_leaf), 3u);
 }

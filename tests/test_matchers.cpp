@@ -137,6 +137,26 @@ TEST(GMockMatchers, ThatTakesPredicatesAndAny) {
   REPLAY { EXPECT_EQ(MatcherCallers::ScoreOf(8, "anything"), -9); }
 }
 
+// A predicate written inside the recorded call: the macros take the call's
+// type from their own lambda, not from decltype(call), where a lambda may
+// not appear in C++17.
+TEST(GMockMatchers, ThatTakesALambdaWrittenInTheCall) {
+  MockItNow::Mocker mocker;
+  REGISTER(Matchers::Score);
+  RECORD {
+    EXPECT_RETURN(Matchers::Score(MockItNow::That([](int v) { return v > 5; }),
+                                  MockItNow::That(MockItNow::Any), 0.5),
+                  -3);
+    MOCKITNOW_EXPECT_CALL_THROUGH(Matchers::Score(
+        MockItNow::That(MockItNow::Matches([](int v) { return v < 0; }, "negative")),
+        MockItNow::That(MockItNow::Any), 0.5));
+  }
+  REPLAY {
+    EXPECT_EQ(MatcherCallers::ScoreOf(8, "x"), -3);
+    EXPECT_EQ(MatcherCallers::ScoreOf(-2, "ab"), -2000 + 2 + 5);  // the real body
+  }
+}
+
 TEST(GMockMatchers, ThatOnAnUnmarkableTypeIsTakenWhenItIsTheOnlyOne) {
   MockItNow::Mocker mocker;
   REGISTER(Matchers::Enable);

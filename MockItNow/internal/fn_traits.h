@@ -87,7 +87,7 @@ struct ConvFn;
 
 // ConvEntry<C, Core, R, P...>::Call: the entry point the thunk jumps to, with
 // convention C; a CRTP base of the trampoline `Core`, which provides
-// `TakeCurrent()` and `Handle(reg, pin, P&...)`. By reference: no
+// `TakeCurrent()` and `Handle(reg, pin, entry, P&...)`. By reference: no
 // argument is copied on the way in.
 template <CallConv C, class Core, class R, class... P>
 struct ConvEntry;
@@ -112,7 +112,7 @@ struct ConvEntry;
   struct ConvEntry<CallConv::NAME, Core, R, P...> {                          \
     static R ATTR MOCKITNOW_ENTRY_ALIGN_ Call(P... p) {                      \
       const auto h = Core::TakeCurrent();                                    \
-      return Core::Handle(h.reg, h.pin, p...);                               \
+      return Core::Handle(h.reg, h.pin, h.entry, p...);                      \
     }                                                                        \
   };
 MOCKITNOW_CALLCONV_DEFS_(kDefault, )

@@ -103,7 +103,8 @@ struct Registration {
   std::string args_unread;
   bool backend_reported = false;       // a backend warning was given once
   // Calls from other threads (InterceptAllThreads) inside this mock: from
-  // the dispatcher until the mock has finished (PinScope). The Mocker's end
+  // the dispatcher until the mock has finished (CallFrameScope; PinScope in
+  // the instrument-functions backend). The Mocker's end
   // waits for them before it frees anything.
   std::atomic<unsigned> in_flight{0};
   // Non-empty: the compiler inlined copies of this function into callers,
@@ -149,9 +150,10 @@ class ExpectationBase {
   // True when every call this expectation takes only returns one constant
   // that travels in the integer return register (an integer, enum, pointer
   // or reference: no out-parameter, no spy, no callable), with `*bits` its
-  // value widened as a compiled function widens it. The fast redirect's
-  // entry then gives that answer itself, without entering C++ (see
-  // mockitnow_fast_answer in src/dispatch.cpp).
+  // value widened as a compiled function widens it. The x86-64 thunks then
+  // give that answer themselves, without entering C++: the fast redirect's
+  // entry and the hook (__fentry__, _penter) after its site filter (see
+  // mockitnow_fast_answer and mockitnow_site_answer in src/dispatch.cpp).
   virtual bool ConstantAnswer(std::uint64_t* bits) const {
     (void)bits;
     return false;

@@ -7,7 +7,7 @@
 //      first instruction of every instrumented function. Fast path: test the
 //      byte `mockitnow_active`, return. Slow path: save every argument
 //      register (and vector state sized by `mockitnow_vector_mode`), call
-//      `mockitnow_dispatch(site)`, restore every register exactly, then
+//      `mockitnow_dispatch(site, entry)`, restore every register exactly, then
 //      either return into the body (dispatch returned null) or reach the
 //      returned typed target with the stack as at the function's entry, so
 //      the target sees the caller's arguments exactly as the caller placed
@@ -55,13 +55,18 @@ extern unsigned char mockitnow_site_filter[1 << 16];
 // 0 = SSE (xmm), 1 = AVX (ymm), 2 = AVX-512 (zmm); i386 ports ignore it.
 extern unsigned char mockitnow_vector_mode;
 // Called by the thunk's slow path. `site` is the thunk's return address (the
-// instruction after the hook call). The saved registers stay the thunk's own:
-// the dispatcher never reads them. Returns the address to jump to instead of
-// the body, or null to continue.
-void* mockitnow_dispatch(void* site);
+// instruction after the hook call); `entry` is where the instrumented
+// function's own return address is (its caller's stack pointer after the
+// call), or null where a backend cannot say: a mocked call in progress
+// holds every later call of its thread below that address, which is how a
+// call left by longjmp is told (UndoLeftCalls). The saved registers stay the
+// thunk's own: the dispatcher never reads them. Returns the address to jump
+// to instead of the body, or null to continue.
+void* mockitnow_dispatch(void* site, const void* entry);
 // Called by the fast redirect's entry (Mocker::SetFastRedirect): slot k's
-// answer, the typed target or the function's site (its real body).
-void* mockitnow_fast_dispatch(unsigned slot);
+// answer, the typed target or the function's site (its real body); `entry`
+// as above.
+void* mockitnow_fast_dispatch(unsigned slot, const void* entry);
 // The thunk itself; declared so registration can check where a hook call goes.
 void __fentry__();
 }

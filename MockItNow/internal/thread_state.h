@@ -5,7 +5,10 @@
 #ifndef MOCKITNOW_INTERNAL_THREAD_STATE_H_
 #define MOCKITNOW_INTERNAL_THREAD_STATE_H_
 
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <mutex>
 
 #include "MockItNow/internal/model.h"
 
@@ -26,6 +29,7 @@ struct ThreadState {
   struct Handoff {
     Registration* reg = nullptr;
     Registration* pin = nullptr;
+    const void* entry = nullptr;  // the call's return-address slot, if known
   };
   static constexpr unsigned kHandoffs = 8;  // nested handler calls in the window
   Handoff handoff[kHandoffs] = {};
@@ -42,6 +46,28 @@ struct ThreadState {
   // The registration whose real body this thread is running (call-through),
   // innermost; its own calls into its clones are not a bypass.
   const Registration* running = nullptr;
+  // The mocked calls in progress on this thread, innermost last, as their
+  // trampolines entered them (CallFrameScope): what this thread's state was
+  // before each, so that a call left by longjmp (a C library's error
+  // handler, Lua's luaL_error in a mock or in a real body called through),
+  // whose frames' destructors never ran, is undone at MockItNow's next entry
+  // on this thread (UndoLeftCalls) instead of leaving the guard up, which
+  // would let every later call run the real function.
+  struct CallFrame {
+    const void* entry;                   // the call's return-address slot, or null
+    const void* frame;                   // the trampoline's frame address
+    const volatile std::uint64_t* mark;  // its CallFrameScope's token
+    std::uint64_t token;                 // what *mark holds while it lives
+    bool guard;                          // the state the call found
+    const Registration* running;
+    const void* bypass;
+    Registration* pin;                   // its in_flight count, if it took one
+    std::recursive_mutex* lock;          // the session mutex it holds, if any
+  };
+  static constexpr unsigned kCallFrames = 16;
+  CallFrame frames[kCallFrames] = {};
+  unsigned frame_depth = 0;  // beyond kCallFrames, calls are counted only
+  std::uint64_t frame_serial = 0;
 };
 #if defined(_WIN32)
 // mingw-w64 has only emulated thread_local (gcc, and clang built to match
@@ -63,7 +89,8 @@ inline ThreadState& ThisThread() {
 // finds the stack consistent, its own call using the entries above. The
 // signal fences keep the compiler from reordering the steps (a handler runs
 // on this thread, so no hardware ordering is needed).
-inline bool PushHandoff(ThreadState& ts, Registration* reg, Registration* pin) {
+inline bool PushHandoff(ThreadState& ts, Registration* reg, Registration* pin,
+                        const void* entry = nullptr) {
   const unsigned d = ts.handoff_depth;
   if (d >= ThreadState::kHandoffs) {
     ++ts.handoff_overflow;
@@ -73,23 +100,111 @@ inline bool PushHandoff(ThreadState& ts, Registration* reg, Registration* pin) {
   std::atomic_signal_fence(std::memory_order_seq_cst);
   ts.handoff[d].reg = reg;
   ts.handoff[d].pin = pin;
+  ts.handoff[d].entry = entry;
   std::atomic_signal_fence(std::memory_order_seq_cst);
   return true;
 }
 inline ThreadState::Handoff PopHandoff(ThreadState& ts) {
   const unsigned d = ts.handoff_depth;
   if (d == 0) return {};
-  // Two loads, as PushHandoff's two stores: one 16-byte load of two 8-byte
-  // stores just made cannot be forwarded from the store buffer, and waits
-  // for them to reach the cache (most of a mocked call's cost once).
+  // One load per word, as PushHandoff's stores: one 16-byte load of two
+  // 8-byte stores just made cannot be forwarded from the store buffer, and
+  // waits for them to reach the cache (most of a mocked call's cost once).
   ThreadState::Handoff h;
   h.reg = ts.handoff[d - 1].reg;
   std::atomic_signal_fence(std::memory_order_seq_cst);
   h.pin = ts.handoff[d - 1].pin;
   std::atomic_signal_fence(std::memory_order_seq_cst);
+  h.entry = ts.handoff[d - 1].entry;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
   ts.handoff_depth = d - 1;
   return h;
 }
+
+// Undoes the mocked calls of ts.frames that were left without returning
+// (longjmp). The stack grows down, and a live call holds everything it runs
+// below it, so a call is left if `entry` (the return-address slot of the
+// call now entering MockItNow, if known) is at or above its own, if its
+// trampoline's frame is below `here` (a frame address of the caller), or if
+// the stack has since overwritten its token. True if the thread's guard is
+// down afterwards. (dispatch.cpp)
+bool UndoLeftCalls(ThreadState& ts, const void* here, const void* entry = nullptr);
+// Undoes the calls recorded above the one whose token is at `mark`: they
+// were made inside it and left by longjmp to one of its frames, and it is
+// returning now. Nothing if `mark` is not recorded. (dispatch.cpp)
+void UndoCallsAbove(ThreadState& ts, const volatile std::uint64_t* mark);
+
+// A mocked call in progress (the trampoline's, for its whole extent): keeps
+// MockItNow's own code from being intercepted (the guard), gives back the
+// registration's in_flight count (InterceptAllThreads) when the mock has
+// finished, and records in ts.frames what a longjmp out of the call would
+// leave behind. First it undoes calls that such a jump left earlier.
+class CallFrameScope {
+ public:
+  CallFrameScope(ThreadState& ts, const void* frame, const void* entry, Registration* pin)
+      : ts_(ts), pin_(pin) {
+    if (ts_.frame_depth != 0) UndoLeftCalls(ts_, frame, entry);
+    // A token no register or stale slot is likely to hold by chance.
+    ts_.frame_serial += 0x9E3779B97F4A7C15ull;
+    token_ = ts_.frame_serial ^ reinterpret_cast<std::uintptr_t>(&token_);
+    // Written, then counted, then checked: a signal handler's mocked call
+    // between the first two steps used the same entry and gave it back, so
+    // it is written again; after the count, a handler's call stacks above.
+    const unsigned d = ts_.frame_depth;
+    recorded_ = d < ThreadState::kCallFrames;
+    Fill(d, frame, entry);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    ts_.frame_depth = d + 1;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    if (d < ThreadState::kCallFrames && !Mine()) Fill(d, frame, entry);
+    guard_ = ts_.guard;
+    ts_.guard = true;
+  }
+  // The session's mutex this call holds (InterceptAllThreads).
+  void Holds(std::recursive_mutex* lock) {
+    if (Mine()) ts_.frames[ts_.frame_depth - 1].lock = lock;
+  }
+  ~CallFrameScope() {
+    if (recorded_ && !Mine()) UndoCallsAbove(ts_, &token_);
+    ts_.guard = guard_;
+    // Not there any more only if UndoLeftCalls took it for a left call,
+    // which it cannot tell from one when the stack was switched under it;
+    // its pin was given back there.
+    const bool here = !recorded_ || Mine();
+    if (here) {
+      std::atomic_signal_fence(std::memory_order_seq_cst);
+      --ts_.frame_depth;
+    }
+    if (pin_ && here) pin_->in_flight.fetch_sub(1, std::memory_order_release);
+  }
+  CallFrameScope(const CallFrameScope&) = delete;
+  CallFrameScope& operator=(const CallFrameScope&) = delete;
+
+ private:
+  void Fill(unsigned d, const void* frame, const void* entry) {
+    if (d >= ThreadState::kCallFrames) return;  // counted only
+    ThreadState::CallFrame& f = ts_.frames[d];
+    f.entry = entry;
+    f.frame = frame;
+    f.mark = &token_;
+    f.token = token_;
+    f.guard = ts_.guard;
+    f.running = ts_.running;
+    f.bypass = ts_.bypass;
+    f.pin = pin_;
+    f.lock = nullptr;
+  }
+  bool Mine() const {
+    const unsigned d = ts_.frame_depth;
+    return d != 0 && d <= ThreadState::kCallFrames && ts_.frames[d - 1].mark == &token_ &&
+           ts_.frames[d - 1].token == token_;
+  }
+  ThreadState& ts_;
+  Registration* pin_;
+  bool guard_ = false;
+  bool recorded_ = false;  // beyond kCallFrames: counted only
+  volatile std::uint64_t token_ = 0;
+};
 
 // Gives back a registration's in_flight count (InterceptAllThreads) when
 // the mock has finished.

@@ -29,13 +29,15 @@ struct Trampoline : ConvEntry<C, Trampoline<C, IsMember, R, P...>, R, P...> {
 
   // The hand-off comes as two pointers, not the struct: gcc builds a
   // struct argument in a vector register and stores it to the stack first.
-  static R Handle(Registration* reg, Registration* pin_reg,
+  // `entry`: where the call's return address is, if the backend knows.
+  static R Handle(Registration* reg, Registration* pin_reg, const void* entry,
                   std::remove_reference_t<P>&... p) {
-    PinScope pin(pin_reg);  // a call from another thread: held to the end
-    GuardScope guard;
+    // Guard up, and a call from another thread keeps its pin to the end.
+    CallFrameScope frame(ThisThread(), __builtin_frame_address(0), entry, pin_reg);
     typename Expectation::ArgsRef args(p...);
     Session* s = reg->session;
     auto lock = s->LockForCall();
+    if (lock.owns_lock()) frame.Holds(lock.mutex());
     if (s->phase() == Phase::kRecord) {
       auto e = std::make_unique<Expectation>(reg);
       Expectation* raw = e.get();

@@ -143,6 +143,60 @@ void FilterRemove(const void* site) {
   if (slot > 0 && slot < 255) --slot;
 }
 
+// A left call's token slot is read after its frame is gone: the slot may
+// now be another frame's padding or an address sanitizer's red zone, which
+// is what is being asked about, not a bug.
+#if defined(__clang__) || defined(__GNUC__)
+__attribute__((no_sanitize_address))
+#endif
+static std::uint64_t ReadToken(const volatile std::uint64_t* mark) {
+  return *mark;
+}
+
+// What the left call's destructors would have done, then its record gone.
+static void UndoTopCall(ThreadState& ts) {
+  ThreadState::CallFrame& f = ts.frames[ts.frame_depth - 1];
+  if (f.lock) f.lock->unlock();
+  ts.guard = f.guard;
+  ts.running = f.running;
+  ts.bypass = f.bypass;
+  if (f.pin) f.pin->in_flight.fetch_sub(1, std::memory_order_release);
+  f.mark = nullptr;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  --ts.frame_depth;
+}
+
+void UndoCallsAbove(ThreadState& ts, const volatile std::uint64_t* mark) {
+  const unsigned recorded = ts.frame_depth < ThreadState::kCallFrames ? ts.frame_depth
+                                                                       : ThreadState::kCallFrames;
+  unsigned at = recorded;
+  for (unsigned i = 0; i < recorded; ++i)
+    if (ts.frames[i].mark == mark) at = i;
+  if (at == recorded) return;
+  while (ts.frame_depth > ThreadState::kCallFrames) --ts.frame_depth;  // counted only
+  while (ts.frame_depth > at + 1) UndoTopCall(ts);
+}
+
+bool UndoLeftCalls(ThreadState& ts, const void* here, const void* entry) {
+  const auto here_address = reinterpret_cast<std::uintptr_t>(here);
+  const auto entry_address = reinterpret_cast<std::uintptr_t>(entry);
+  while (ts.frame_depth != 0) {
+    if (ts.frame_depth > ThreadState::kCallFrames) break;  // unrecorded: taken as live
+    ThreadState::CallFrame& f = ts.frames[ts.frame_depth - 1];
+    // A live call holds whatever runs now: a call entering now has its
+    // return address below the live call's, its frame is at or above
+    // `here`, and its token is intact (a local of that frame, or of a
+    // sanitizer's fake frame). Everything older than a live call is live.
+    const bool entered_above =
+        entry && f.entry && entry_address >= reinterpret_cast<std::uintptr_t>(f.entry);
+    if (!entered_above && here_address <= reinterpret_cast<std::uintptr_t>(f.frame) &&
+        ReadToken(f.mark) == f.token)
+      break;
+    UndoTopCall(ts);  // left: innermost first
+  }
+  return !ts.guard;
+}
+
 void SetAllThreadsSession(Session* s, bool on) {
   FastAnswersChanged(s);
   if (on) {
@@ -272,10 +326,12 @@ void FastAnswersChanged(Session* s) {
 
 // The thunk's slow path lands here: decide in a few loads whether this call
 // is redirected, and to which typed trampoline.
-extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site) {
+extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* site,
+                                                                         const void* entry) {
   using namespace MockItNow::internal;
   ThreadState& ts = ThisThread();
-  if (ts.guard) return nullptr;
+  // Up inside MockItNow, or left up by a mocked call that a longjmp left.
+  if (ts.guard && !UndoLeftCalls(ts, __builtin_frame_address(0), entry)) return nullptr;
   if (Session* s = ts.session) {
     if (s->ended.load(std::memory_order_relaxed)) {
       LiveSession(ts);  // ended on another thread: forget it
@@ -287,7 +343,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
       return nullptr;
     }
     MaybeAnswerSiteInPlace(site, s, r);  // for the calls after this one
-    if (!PushHandoff(ts, r, nullptr)) return nullptr;  // counted, reported at the end
+    if (!PushHandoff(ts, r, nullptr, entry)) return nullptr;  // counted, reported at the end
     return r->target;
   }
   // Another thread's session (InterceptAllThreads): pinned (see g_pins)
@@ -306,7 +362,7 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
   g_pins[slot].fetch_sub(1, std::memory_order_release);
   if (!r) return nullptr;
   // The pin is released by the trampoline when the mock has finished.
-  if (!PushHandoff(ts, r, r)) {
+  if (!PushHandoff(ts, r, r, entry)) {
     r->in_flight.fetch_sub(1, std::memory_order_release);
     return nullptr;
   }
@@ -319,19 +375,21 @@ extern "C" __attribute__((visibility("hidden"))) void* mockitnow_dispatch(void* 
 // (another thread, a guard, an ended session, a slot whose owner just left)
 // is the ordinary dispatch of the slot's site, the same rules as the thunk.
 // The answer is where to jump: the typed target, or the site (real body).
-extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(unsigned k) {
+extern "C" __attribute__((visibility("hidden"))) void* mockitnow_fast_dispatch(unsigned k,
+                                                                              const void* entry) {
   using namespace MockItNow::internal;
   FastSlot& slot = FastSlots()[k];
   ThreadState& ts = ThisThread();
   Session* s = ts.session;
+  if (ts.guard) UndoLeftCalls(ts, __builtin_frame_address(0), entry);  // see mockitnow_dispatch
   if (!ts.guard && s && slot.owner.load(std::memory_order_acquire) == s &&
       !s->ended.load(std::memory_order_relaxed)) {
     if (Registration* r = slot.reg.load(std::memory_order_relaxed)) {
       MaybeAnswerInPlace(k, s, r);  // for the calls after this one
-      if (PushHandoff(ts, r, nullptr)) return r->target;
+      if (PushHandoff(ts, r, nullptr, entry)) return r->target;
     }
   }
   void* site = const_cast<unsigned char*>(slot.site.load(std::memory_order_relaxed));
-  void* target = mockitnow_dispatch(site);
+  void* target = mockitnow_dispatch(site, entry);
   return target ? target : site;
 }

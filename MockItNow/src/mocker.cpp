@@ -217,6 +217,8 @@ PhaseScope::~PhaseScope() {
 }  // namespace internal
 
 Mocker::Mocker(const char* file, int line) {
+  // Before the guard is read: a mocked call a longjmp left must not keep it up.
+  internal::UndoLeftCalls(internal::ThisThread(), __builtin_frame_address(0));
   internal::GuardScope guard;
   internal::ThreadState& ts = internal::ThisThread();
   if (internal::LiveSession(ts)) {
@@ -233,6 +235,9 @@ Mocker::Mocker(const char* file, int line) {
 }
 
 Mocker::~Mocker() {
+  // The calls of this test that a longjmp left (their pins, the session's
+  // mutex), before the session is taken apart.
+  internal::UndoLeftCalls(internal::ThisThread(), __builtin_frame_address(0));
   internal::GuardScope guard;
   internal::ThreadState& ts = internal::ThisThread();
   internal::Session& s = *s_;

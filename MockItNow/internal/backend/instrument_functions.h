@@ -160,7 +160,8 @@ struct InstrumentFunctionsEnds {
     (void)ptr;  // unused for a function without parameters
     Registration* const pin = TakePin();
     ThisThread().guard = false;  // taken (see Finish)
-    return Tramp::Handle(reg, pin, *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
+    return Tramp::Handle(reg, pin, nullptr,
+                         *static_cast<std::remove_reference_t<P>*>(ptr[Is])...);
   }
 
   // The bytes the hook copies into ArgsCall::bytes: every kValue parameter

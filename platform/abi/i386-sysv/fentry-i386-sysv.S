@@ -110,6 +110,8 @@ __fentry__:
 .Lcall:
         movl    4(%ebp), %eax                /* the site (our return address) */
         movl    %eax, 0(%esp)                /* the dispatcher's argument     */
+        leal    8(%ebp), %eax                /* where the caller's return address is */
+        movl    %eax, 4(%esp)                /* the second argument           */
         call    mockitnow_dispatch           /* C++: null or a target address; esp 32-byte aligned here */
         movl    %eax, ANSWER(%esp)           /* keep the answer               */
 #ifdef __PIC__

@@ -95,6 +95,8 @@ ___fentry__:                                 /* C's __fentry__ (registration's c
 .Lcall:
         movl    4(%ebp), %eax                /* the site (our return address) */
         movl    %eax, 0(%esp)                /* the dispatcher's argument (cdecl) */
+        leal    8(%ebp), %eax                /* where the caller's return address is */
+        movl    %eax, 4(%esp)                /* the second argument           */
         call    _mockitnow_dispatch          /* C++: null or a target address */
         movl    %eax, ANSWER(%esp)           /* keep the answer               */
         cmpb    $1, _mockitnow_vector_mode   /* restore the same width        */

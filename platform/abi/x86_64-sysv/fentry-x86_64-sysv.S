@@ -206,6 +206,7 @@ __fentry__:
 .Lslow:
         ENTER_AND_SAVE
         movq    8(%rbp), %rdi                /* the argument: site (our return addr) */
+        leaq    16(%rbp), %rsi               /* and where the caller's return address is */
         call    mockitnow_dispatch           /* C++: null or a target address */
         movq    %rax, 64(%rsp)               /* keep the answer               */
         RESTORE_ARGS
@@ -335,6 +336,7 @@ mockitnow_fast_entry:
         SAVE_VECS                            /* yes: save them all            */
 .Lfast_novec_save:
         movl    %r11d, %edi                  /* the argument: the slot index  */
+        leaq    8(%rbp), %rsi                /* and where the caller's return address is */
         call    mockitnow_fast_dispatch      /* C++: the address to go to     */
         movq    %rax, 64(%rsp)               /* keep the answer               */
         cmpq    $0, 72(%rsp)                 /* were the vector regs saved?   */

@@ -180,6 +180,7 @@ mockitnow_penter_slow:
         .seh_proc mockitnow_penter_slow
         ENTER_AND_SAVE
         movq    FRAME(%rsp), %rcx            /* the argument: the site        */
+        leaq    FRAME+8(%rsp), %rdx          /* and where the caller's return address is */
         call    mockitnow_dispatch           /* C++: null or a target address */
         movq    %rax, 80(%rsp)               /* keep the answer               */
         RESTORE_AND_LEAVE
@@ -269,6 +270,7 @@ mockitnow_fast_entry:
         .seh_stackalloc 8
         ENTER_AND_SAVE
         movl    %r11d, %ecx                  /* the argument: the slot index  */
+        leaq    FRAME+8(%rsp), %rdx          /* and where the caller's return address is (above the realignment) */
         call    mockitnow_fast_dispatch      /* C++: the address to go to     */
         movq    %rax, 80(%rsp)               /* keep the answer               */
         RESTORE_AND_LEAVE

@@ -187,7 +187,7 @@ bool ReadArguments(ArgsCall& to, Registration* reg, const Walk& w) {
 }
 
 __attribute__((noinline)) void Enter(void* fn, void* ra) {
-  void* target = mockitnow_dispatch(fn);
+  void* target = mockitnow_dispatch(fn, nullptr);  // inside the body: no entry slot to give
   if (!target) return;
   ThreadState& ts = ThisThread();
   ts.guard = true;  // before the pop: a handler from here on runs the real function
