@@ -220,13 +220,16 @@ TEST(Longjmp, AMockLeftByLongjmpStaysAMock) {
   MockItNow::Mocker mocker;
   REGISTER(jmp_leaf).DefaultInvoke(RaiseOnNegative);
   LeaveTheMock(7);
-  LeaveTheMock(8);  // the same call again, through the same frames
+  // From below the left call's frames, over stack written since (its token):
+  EXPECT_EQ(jmp_deep_caller(8, 2), 103);
+  LeaveTheMock(8);
+  LeaveTheMock(9);  // the same call again, through the same frames
   int status = -1;
   EXPECT_EQ(jmp_protected(jmp_leaf_caller, 4, &status), 105);
   EXPECT_EQ(status, 0);
+  LeaveTheMock(10);
   EXPECT_EQ(jmp_leaf_caller(5), 106);  // from a shallower frame
-  EXPECT_EQ(jmp_deep_caller(8, 2), 103);  // from below the left calls' frames
-  EXPECT_EQ(mocker.CallCount(&jmp_leaf), 5u);
+  EXPECT_EQ(mocker.CallCount(&jmp_leaf), 7u);
 }
 
 TEST(Longjmp, TheNextMockerIsNotBypassed) {
