@@ -5,8 +5,6 @@
 #include <benchmark/benchmark.h>
 #include <gmock/gmock.h>
 
-#include <time.h>
-
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +14,7 @@
 
 #include "MockItNow/MockItNow.h"
 #include "bench.h"
+#include "thread_time.h"
 
 // Counts every operator new, so the benchmarks can show that a mocked call
 // allocates nothing in steady state (counter "allocs_per_call").
@@ -32,14 +31,6 @@ namespace {
 
 constexpr int kReplayCalls = 10000;  // calls per record/replay cycle
 constexpr int kCycleIterations = 20; // cycles timed per repetition
-
-// Thread CPU time: the machine is shared, so wall time includes other
-// people's work; the manual-time benchmarks report this instead.
-double ThreadSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // ---- the cost of one call, plain vs. instrumented ---------------------------
 

@@ -21,11 +21,10 @@
 // call) is an error, not a fast figure.
 #include <benchmark/benchmark.h>
 
-#include <time.h>
-
 #include <HippoMocks/hippomocks.h>
 
 #include "bench.h"
+#include "thread_time.h"
 
 // Outside the anonymous namespace on purpose: an interface with internal
 // linkage and no derived class in this translation unit lets gcc -O2
@@ -71,12 +70,6 @@ void BM_HippoMocksInterface(benchmark::State& state) {
   if (x != 42) state.SkipWithError("the HippoMocks interface mock did not return 42");
 }
 BENCHMARK(BM_HippoMocksInterface);
-
-double ThreadSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 void BM_HippoMocksReplay(benchmark::State& state) {
   const int calls = static_cast<int>(state.range(0));
