@@ -38,6 +38,7 @@ set(MOCKITNOW_CORE_SOURCES
   MockItNow/src/registration.cpp  # REGISTER's checks, a session's start and end
   MockItNow/src/site_table.cpp    # the dispatcher's lookup table
   MockItNow/src/expectations.cpp  # which expectation a call meets, the verdict if none
+  MockItNow/src/replay_in_place.cpp  # an ordered replay's next call, answered by the thunk
   MockItNow/src/messages.cpp      # the text of every failure
   MockItNow/src/mocker.cpp        # the Mocker, RECORD/REPLAY, record scopes
   MockItNow/src/names.cpp         # demangled names and printed values

@@ -32,18 +32,18 @@ class CallHandle : public internal::CommonVerbs<CallHandle> {
 
   // Accept any value for argument `index` (0-based, `this` not counted).
   CallHandle& IgnoreArg(std::size_t index) {
-    if (e_) e_->IgnoreArg(index);
+    if (Edit()) e_->IgnoreArg(index);
     return *this;
   }
   CallHandle& IgnoreArgs() {
-    if (e_) e_->IgnoreArgs();
+    if (Edit()) e_->IgnoreArgs();
     return *this;
   }
   // Match argument `index` with a predicate taking the argument's type.
   template <class F>
   CallHandle& MatchArg(std::size_t index, F predicate,
                        std::string description = "<predicate>") {
-    if (e_) e_->MatchArgErased(index, internal::ErasePredicate(std::move(predicate),
+    if (Edit()) e_->MatchArgErased(index, internal::ErasePredicate(std::move(predicate),
                                                                std::move(description)));
     return *this;
   }
@@ -51,7 +51,7 @@ class CallHandle : public internal::CommonVerbs<CallHandle> {
   // reference) when the call is replayed; that argument is then not matched.
   template <class V>
   CallHandle& SetOut(std::size_t index, V value) {
-    if (e_) e_->SetOutErased(index, std::any(internal::Decay<V>(std::move(value))));
+    if (Edit()) e_->SetOutErased(index, std::any(internal::Decay<V>(std::move(value))));
     return *this;
   }
   // The direct API's spelling of SetOut (EXPECT_CALL(...).SetArg<1>(v)).
@@ -62,16 +62,23 @@ class CallHandle : public internal::CommonVerbs<CallHandle> {
   // Return `value` (checked against the function's return type).
   template <class V>
   CallHandle& Return(V value) {
-    if (e_) e_->SetReturnErased(std::any(internal::Decay<V>(std::move(value))));
+    if (Edit()) e_->SetReturnErased(std::any(internal::Decay<V>(std::move(value))));
     return *this;
   }
   // Throw, CallOriginal, Times, AtLeast, AtMost, AnyNumber: internal/verbs.h.
 
   bool valid() const { return e_ != nullptr; }
   internal::ExpectationBase* get() const { return e_; }
-  internal::ExpectationBase* VerbTarget() const { return e_; }
+  internal::ExpectationBase* VerbTarget() const { return Edit(); }
 
  protected:
+  // The expectation, about to change: a handle kept past its RECORD block
+  // may change it while the replay runs, and what the thunks answer in
+  // place for it must be taken back first.
+  internal::ExpectationBase* Edit() const {
+    if (e_) internal::ExpectationEdited(e_);
+    return e_;
+  }
   internal::ExpectationBase* e_;
 };
 
@@ -86,7 +93,7 @@ class TypedCallHandle : public CallHandle {
                                       "record it as a plain call instead");
     if constexpr (!std::is_void_v<R>) internal::CheckReturnable<R, V>();
     if constexpr (!std::is_void_v<R> && internal::Returnable<R, V>()) {
-      if (!e_) return *this;
+      if (!Edit()) return *this;
       const std::string loss = internal::LossOf<internal::Decay<R>>(
           value, "the return type of " + e_->reg()->name);
       if (!loss.empty()) {

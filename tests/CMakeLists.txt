@@ -256,6 +256,21 @@ mockitnow_add_gtest(test_patchable SOURCES test_patchable.cpp
                     LIBS mockitnow_cut_patchable mockitnow_cut_plain)
 endif()
 
+# The thunk's answers of an ordered replay, in every configuration, over
+# both of its paths: the configuration's own hook (RipHook) and the fast
+# redirect's entry (RipFast, PATCHABLE).
+set(_rip cut/replay_in_place.cpp cut/replay_in_place_callers.cpp)
+add_library(mockitnow_cut_rip_hook STATIC ${_rip})
+target_include_directories(mockitnow_cut_rip_hook PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mockitnow_cut_rip_hook PRIVATE RIP_NS=RipHook)
+mockitnow_test_instrument(mockitnow_cut_rip_hook)
+add_library(mockitnow_cut_rip_fast STATIC ${_rip})
+target_include_directories(mockitnow_cut_rip_fast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mockitnow_cut_rip_fast PRIVATE RIP_NS=RipFast)
+mockitnow_instrument(mockitnow_cut_rip_fast PATCHABLE)
+mockitnow_add_gtest(test_replay_in_place SOURCES test_replay_in_place.cpp
+                    LIBS mockitnow_cut_rip_hook mockitnow_cut_rip_fast)
+
 # The fast redirect (Mocker::SetFastRedirect), also in every configuration,
 # over its own PATCHABLE code under test (callers in a TU of their own).
 add_library(mockitnow_cut_fast STATIC cut/fast.cpp cut/fast_callers.cpp)

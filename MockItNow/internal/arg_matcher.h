@@ -5,6 +5,7 @@
 #ifndef MOCKITNOW_INTERNAL_ARG_MATCHER_H_
 #define MOCKITNOW_INTERNAL_ARG_MATCHER_H_
 
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <memory>
@@ -252,6 +253,40 @@ class ArgMatcher {
         return true;
     }
     return false;
+  }
+  // For ExpectationBase::ConstantCallOf: this argument, passed in an
+  // integer register, is matched by comparing the register's low bits (its
+  // width: the caller leaves the rest undefined) with `*value`; false if it
+  // is matched otherwise (a predicate, a C string's content, not read).
+  bool RegisterCompare(std::uint64_t* value, std::uint64_t* mask) const {
+    constexpr bool kScalar =
+        (std::is_integral_v<D> || std::is_enum_v<D> || std::is_pointer_v<D>) && !kText &&
+        sizeof(D) <= sizeof(std::uint64_t);
+    if constexpr (kScalar) {
+      constexpr std::uint64_t kWidth =
+          sizeof(D) == 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * sizeof(D))) - 1;
+      if (kind_ == Kind::kAny) {
+        *value = 0;
+        *mask = 0;
+        return true;
+      }
+      if (kind_ != Kind::kValue || !value_) return false;
+      std::uint64_t bits = 0;
+      if constexpr (std::is_pointer_v<D>) {
+        bits = reinterpret_cast<std::uintptr_t>(*value_);
+      } else if constexpr (std::is_enum_v<D>) {
+        bits = static_cast<std::uint64_t>(static_cast<std::underlying_type_t<D>>(*value_));
+      } else {
+        bits = static_cast<std::uint64_t>(*value_);
+      }
+      *value = bits & kWidth;
+      *mask = kWidth;
+      return true;
+    } else {
+      (void)value;
+      (void)mask;
+      return false;
+    }
   }
   std::string Describe() const {
     switch (kind_) {

@@ -169,6 +169,27 @@ class TypedExpectation
     return &ret_;
   }
 
+  bool ConstantCallOf(ExpectationBase::ConstantCall* call) const override {
+    if constexpr (C != CallConv::kDefault) {
+      (void)call;
+      return false;
+    } else {
+      if (!outs_.empty() || capture_ || !this->ConstantArgs(call)) return false;
+      if (action_ == ActionKind::kReturn) return ConstantAnswer(&call->bits);
+      if (action_ != ActionKind::kNone) return false;
+      // Nothing to return: Unanswered() returns nothing, or R{}.
+      call->bits = 0;
+      if constexpr (std::is_void_v<R>) {
+        return true;
+      } else if constexpr (!std::is_reference_v<R> &&
+                           (std::is_integral_v<Decay<R>> || std::is_enum_v<Decay<R>> ||
+                            std::is_pointer_v<Decay<R>>)) {
+        return sizeof(Decay<R>) <= sizeof(std::uint64_t);
+      } else {
+        return false;
+      }
+    }
+  }
   bool ConstantAnswer(std::uint64_t* bits) const override {
     if (action_ != ActionKind::kReturn || !outs_.empty() || capture_) return false;
     using S = Decay<R>;

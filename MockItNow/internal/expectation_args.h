@@ -166,6 +166,23 @@ class ArgsExpectation : public ExpectationBase {
   void MarkArgsUnknown() { MarkImpl(std::make_index_sequence<kArity>{}); }
 
  protected:
+  // ConstantCallOf's half: every parameter (`this` first) compared in its
+  // integer register. A reference parameter is matched by the referenced
+  // value, not the address the register holds: never.
+  bool ConstantArgs(ExpectationBase::ConstantCall* call) const {
+    if constexpr (kCount > ExpectationBase::ConstantCall::kArgs ||
+                  (std::is_reference_v<P> || ...)) {
+      (void)call;
+      return false;
+    } else {
+      return ConstantArgsImpl(call, std::make_index_sequence<kCount>{});
+    }
+  }
+  template <std::size_t... Is>
+  bool ConstantArgsImpl(ExpectationBase::ConstantCall* call, std::index_sequence<Is...>) const {
+    (void)call;
+    return (std::get<Is>(matchers_).RegisterCompare(&call->value[Is], &call->mask[Is]) && ...);
+  }
   Self& self() { return static_cast<Self&>(*this); }
   void Usage(const std::string& msg) { ReportUsage(msg); }
   bool CheckIndex(std::size_t index, const char* what) {

@@ -113,6 +113,11 @@ struct Registration {
   std::string inlined_hint;
 };
 
+class ExpectationBase;
+// A handle (CallHandle) is about to change `e`: outside RECORD, what the
+// thunks answer in place for its session is taken back. (expectations.cpp)
+void ExpectationEdited(ExpectationBase* e);
+
 // How one parameter (`this` included) is passed, as the typed layer sees it.
 struct ArgSpec {
   enum Kind : unsigned char {
@@ -156,6 +161,28 @@ class ExpectationBase {
   // mockitnow_fast_answer and mockitnow_site_answer in src/dispatch.cpp).
   virtual bool ConstantAnswer(std::uint64_t* bits) const {
     (void)bits;
+    return false;
+  }
+  // An expected call the x86-64 System V thunks can answer themselves when
+  // it is an ordered replay's next one (src/replay_in_place.cpp): told by
+  // the integer argument registers alone, each compared with `value` under
+  // `mask` (the argument's width; 0 for an ignored one; `value` is masked
+  // already), `this` first for a member, and answered by `bits` in the
+  // integer return register alone.
+  struct ConstantCall {
+    static constexpr unsigned kArgs = 4;  // registers compared
+    std::uint64_t value[kArgs] = {};
+    std::uint64_t mask[kArgs] = {};
+    std::uint64_t bits = 0;
+  };
+  // True when every call this expectation takes is such a call: parameters
+  // of integer, enum or pointer type by value (not C strings, which match
+  // by content), at most ConstantCall::kArgs, each matched by a value or
+  // ignored; the default calling convention; a ConstantAnswer or nothing
+  // to return (void, or the zero an unanswered call returns); no
+  // out-parameter, spy or callable.
+  virtual bool ConstantCallOf(ConstantCall* call) const {
+    (void)call;
     return false;
   }
 

@@ -23,7 +23,11 @@
 //   4. `ArmPad()` / `DisarmPad()`: patch a pad into the hook call and back
 //      (reference-counted; the NOPs return when the last user disarms).
 //   5. `RefuseSignature()`: why the backend cannot mock a signature, or "".
-//   6. where a shared library's hook calls cannot be bound to the
+//   6. `ThunkAnswersReplays()`: whether the thunk (hook and fast entry)
+//      answers an ordered replay's next call itself from
+//      `mockitnow_replay_next` (src/replay_in_place.cpp); false is always
+//      correct, the calls then go through C++.
+//   7. where a shared library's hook calls cannot be bound to the
 //      executable's thunk at load time (PE), MockItNow::Hook: a `__fentry__`
 //      stub linked into the library that jumps to the executable's thunk
 //      (abi/<abi>/hook-<abi>.S, os/<os>/hook-<os>.cpp); none on ELF.
@@ -128,6 +132,8 @@ bool IsArmedPad(const unsigned char* pad);
 struct SignatureInfo;
 // Implemented by the backend: non-empty = this signature cannot be mocked.
 std::string RefuseSignature(const SignatureInfo& sig);
+// Whether this port's thunks read mockitnow_replay_next (item 6 above).
+bool ThunkAnswersReplays();
 struct Registration;
 // Implemented by the backend: anything it prepares per registered function
 // (instrument-functions on x86-64: where the arguments are, from DWARF).

@@ -118,6 +118,12 @@ class Session {
   void WatchClones(const Registration* reg);
   void CheckInlinedCopies(Registration* reg);
   ExpectationBase* Default(Registration* reg);
+  // The thunks' answers of an ordered replay's next calls
+  // (src/replay_in_place.cpp): before Match, the calls the thunk answered
+  // move the cursor on; after Select, the step it answers next.
+  void CursorFromReplayInPlace();
+  void ReplayInPlaceAfterCall();
+  void BuildReplayInPlace();
   // Select's parts: the expectation that takes the call, or the failure.
   ExpectationBase* Match(Registration* reg, const void* args);
   ExpectationBase* Refuse(Registration* reg, const void* args, const std::string& actual);

@@ -133,77 +133,91 @@ bool UndoLeftCalls(ThreadState& ts, const void* here, const void* entry = nullpt
 // were made inside it and left by longjmp to one of its frames, and it is
 // returning now. Nothing if `mark` is not recorded. (dispatch.cpp)
 void UndoCallsAbove(ThreadState& ts, const volatile std::uint64_t* mark);
+// The end of a CallFrameScope whose record at `at` is not the top one: a
+// call recorded above it was left by longjmp to one of its frames (undone
+// here first), it was not recorded (counted only), or UndoLeftCalls took it
+// for a left call (possible only when the stack was switched under it) and
+// gave its pin back. (dispatch.cpp)
+void LeaveCallFrame(ThreadState& ts, unsigned at, const volatile std::uint64_t* mark, bool guard,
+                    Registration* pin);
 
 // A mocked call in progress (the trampoline's, for its whole extent): keeps
 // MockItNow's own code from being intercepted (the guard), gives back the
 // registration's in_flight count (InterceptAllThreads) when the mock has
 // finished, and records in ts.frames what a longjmp out of the call would
 // leave behind. First it undoes calls that such a jump left earlier.
+// Every mocked call that reaches C++ pays for it, so the common case is
+// inline and small: one record written, and at the end a check that the
+// record at the index it was written at is still the top one and its own
+// (the token). The rest is out of line (LeaveCallFrame).
 class CallFrameScope {
  public:
   CallFrameScope(ThreadState& ts, const void* frame, const void* entry, Registration* pin)
       : ts_(ts), pin_(pin) {
     if (ts_.frame_depth != 0) UndoLeftCalls(ts_, frame, entry);
-    // A token no register or stale slot is likely to hold by chance.
-    ts_.frame_serial += 0x9E3779B97F4A7C15ull;
-    token_ = ts_.frame_serial ^ reinterpret_cast<std::uintptr_t>(&token_);
-    // Written, then counted, then checked: a signal handler's mocked call
-    // between the first two steps used the same entry and gave it back, so
-    // it is written again; after the count, a handler's call stacks above.
-    const unsigned d = ts_.frame_depth;
-    recorded_ = d < ThreadState::kCallFrames;
-    Fill(d, frame, entry);
-    std::atomic_signal_fence(std::memory_order_seq_cst);
-    ts_.frame_depth = d + 1;
-    std::atomic_signal_fence(std::memory_order_seq_cst);
-    if (d < ThreadState::kCallFrames && !Mine()) Fill(d, frame, entry);
     guard_ = ts_.guard;
+    // A token no register or stale slot is likely to hold by chance: the
+    // thread's serial, new for every call.
+    const std::uint64_t token = ts_.frame_serial += 0x9E3779B97F4A7C15ull;
+    token_ = token;
+    const unsigned d = ts_.frame_depth;
+    at_ = d;
+    if (d < ThreadState::kCallFrames) {
+      // Written, then counted, then checked: a signal handler's mocked call
+      // between the first two steps used the same entry and gave it back,
+      // so it is written again; after the count, a handler's call stacks
+      // above.
+      Fill(ts_.frames[d], frame, entry, token);
+      std::atomic_signal_fence(std::memory_order_seq_cst);
+      ts_.frame_depth = d + 1;
+      std::atomic_signal_fence(std::memory_order_seq_cst);
+      if (ts_.frames[d].token != token) Fill(ts_.frames[d], frame, entry, token);
+    } else {
+      ts_.frame_depth = d + 1;  // counted only
+    }
     ts_.guard = true;
   }
   // The session's mutex this call holds (InterceptAllThreads).
   void Holds(std::recursive_mutex* lock) {
-    if (Mine()) ts_.frames[ts_.frame_depth - 1].lock = lock;
+    if (Top()) ts_.frames[at_].lock = lock;
   }
   ~CallFrameScope() {
-    if (recorded_ && !Mine()) UndoCallsAbove(ts_, &token_);
-    ts_.guard = guard_;
-    // Not there any more only if UndoLeftCalls took it for a left call,
-    // which it cannot tell from one when the stack was switched under it;
-    // its pin was given back there.
-    const bool here = !recorded_ || Mine();
-    if (here) {
+    if (Top()) {
+      // Still the top record, as in every call not left by a longjmp.
+      ts_.guard = guard_;
       std::atomic_signal_fence(std::memory_order_seq_cst);
-      --ts_.frame_depth;
+      ts_.frame_depth = at_;
+      if (pin_) pin_->in_flight.fetch_sub(1, std::memory_order_release);
+      return;
     }
-    if (pin_ && here) pin_->in_flight.fetch_sub(1, std::memory_order_release);
+    LeaveCallFrame(ts_, at_, &token_, guard_, pin_);
   }
   CallFrameScope(const CallFrameScope&) = delete;
   CallFrameScope& operator=(const CallFrameScope&) = delete;
 
  private:
-  void Fill(unsigned d, const void* frame, const void* entry) {
-    if (d >= ThreadState::kCallFrames) return;  // counted only
-    ThreadState::CallFrame& f = ts_.frames[d];
+  void Fill(ThreadState::CallFrame& f, const void* frame, const void* entry,
+            std::uint64_t token) {
     f.entry = entry;
     f.frame = frame;
     f.mark = &token_;
-    f.token = token_;
-    f.guard = ts_.guard;
+    f.token = token;
+    f.guard = guard_;
     f.running = ts_.running;
     f.bypass = ts_.bypass;
     f.pin = pin_;
     f.lock = nullptr;
   }
-  bool Mine() const {
-    const unsigned d = ts_.frame_depth;
-    return d != 0 && d <= ThreadState::kCallFrames && ts_.frames[d - 1].mark == &token_ &&
-           ts_.frames[d - 1].token == token_;
+  // Its record is the top one: tokens are never reused on a thread.
+  bool Top() const {
+    return at_ < ThreadState::kCallFrames && ts_.frame_depth == at_ + 1 &&
+           ts_.frames[at_].token == token_;
   }
   ThreadState& ts_;
   Registration* pin_;
-  bool guard_ = false;
-  bool recorded_ = false;  // beyond kCallFrames: counted only
-  volatile std::uint64_t token_ = 0;
+  unsigned at_;  // its record's index; kCallFrames and above: counted only
+  bool guard_;
+  volatile std::uint64_t token_;
 };
 
 // Gives back a registration's in_flight count (InterceptAllThreads) when

@@ -177,6 +177,22 @@ void UndoCallsAbove(ThreadState& ts, const volatile std::uint64_t* mark) {
   while (ts.frame_depth > at + 1) UndoTopCall(ts);
 }
 
+void LeaveCallFrame(ThreadState& ts, unsigned at, const volatile std::uint64_t* mark, bool guard,
+                    Registration* pin) {
+  const bool recorded = at < ThreadState::kCallFrames;
+  if (recorded) UndoCallsAbove(ts, mark);
+  ts.guard = guard;
+  // Not there any more only if UndoLeftCalls took it for a left call,
+  // which it cannot tell from one when the stack was switched under it;
+  // its pin was given back there.
+  const bool here = !recorded || (ts.frame_depth == at + 1 && ts.frames[at].mark == mark &&
+                                  ts.frames[at].token == *mark);
+  if (!here) return;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  --ts.frame_depth;
+  if (pin) pin->in_flight.fetch_sub(1, std::memory_order_release);
+}
+
 bool UndoLeftCalls(ThreadState& ts, const void* here, const void* entry) {
   const auto here_address = reinterpret_cast<std::uintptr_t>(here);
   const auto entry_address = reinterpret_cast<std::uintptr_t>(entry);
@@ -309,7 +325,18 @@ void MaybeAnswerSiteInPlace(const void* site, Session* s, Registration* r) {
 
 }  // namespace
 
+const void* FastAnswerSlotOf(const Registration* r, const Session* s) {
+  FastSlot* slots = FastSlots();
+  if (!slots) return nullptr;
+  for (unsigned k = 0; k < kAnswers; ++k)
+    if (slots[k].reg.load(std::memory_order_relaxed) == r &&
+        slots[k].owner.load(std::memory_order_relaxed) == s)
+      return &mockitnow_fast_answer[k];
+  return nullptr;
+}
+
 void FastAnswersChanged(Session* s) {
+  ReplayInPlaceChanged(s);
   if (!kAnswersInPlace) return;
   // seq_cst, as PutInPlace's count and check: either it sees the new epoch
   // (and takes its answer back) or this sees its count (and clears it).

@@ -58,6 +58,11 @@ void Session::AddDirect(std::unique_ptr<ExpectationBase> e, bool in_order) {
   owned_.push_back(std::move(e));
 }
 
+void ExpectationEdited(ExpectationBase* e) {
+  Session* s = e->reg()->session;
+  if (s && s->phase() != Phase::kRecord) FastAnswersChanged(s);
+}
+
 bool Session::HasExpectationsFor(const Registration* reg) const {
   for (const auto& e : owned_)
     if (e->reg() == reg) return true;
@@ -74,9 +79,12 @@ ExpectationBase* Session::Select(Registration* reg, const void* args,
   if (!e) e = Default(reg);  // a default behaviour makes any call allowed
   if (e) {
     ++e->count;
+    if (ordered_) ReplayInPlaceAfterCall();
     return e;
   }
-  return Refuse(reg, args, print_args(args));
+  e = Refuse(reg, args, print_args(args));
+  if (ordered_) ReplayInPlaceAfterCall();
+  return e;
 }
 
 ExpectationBase* Session::Match(Registration* reg, const void* args) {
@@ -85,6 +93,7 @@ ExpectationBase* Session::Match(Registration* reg, const void* args) {
     return e->reg() == reg && !e->Saturated() && e->Matches(args, nullptr);
   };
   if (ordered_) {
+    CursorFromReplayInPlace();
     // The next call must be the first unsaturated expectation, or a later
     // one if everything before it is already satisfied.
     for (std::size_t i = cursor_; i < sequence_.size(); ++i) {
@@ -156,8 +165,12 @@ void Session::Verify() {
   GuardScope guard;
   if (verified_) return;
   verified_ = true;
-  for (auto& owned : owned_) {
-    ExpectationBase* e = owned.get();
+  // One expectation per recorded call, allocated one by one: fetched ahead,
+  // or a long replay's check waits for memory once per call.
+  constexpr std::size_t kAhead = 16;
+  for (std::size_t i = 0; i < owned_.size(); ++i) {
+    if (i + kAhead < owned_.size()) __builtin_prefetch(&owned_[i + kAhead]->count);
+    ExpectationBase* e = owned_[i].get();
     if (!e->Satisfied()) Report(Failure::Kind::kMissingCall, MissingCallText(*e), e->loc());
   }
 }

@@ -143,6 +143,7 @@ void Session::Shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
   FastAnswersChanged(this);  // before anything they point to goes
+  ReplayInPlaceEnded(this);
   SetFast(this, false);
   for (auto& reg : regs_) {
     FilterRemove(reg->site);

@@ -30,6 +30,17 @@ void FilterRemove(const void* site);
 // ended, InterceptAllThreads.
 void FastAnswersChanged(Session* s);
 
+// dispatch.cpp: the answer slot of the fast-redirect stub that answers
+// `r`'s calls for `s` (what its entry is given in r11), or null.
+const void* FastAnswerSlotOf(const Registration* r, const Session* s);
+
+// replay_in_place.cpp: the steps of an ordered replay the thunk answers
+// itself (mockitnow_replay_next). Changed: `s`'s are taken back until its
+// next call through C++ builds them again (FastAnswersChanged calls it).
+// Ended: `s` no longer owns them (Session::Shutdown).
+void ReplayInPlaceChanged(Session* s);
+void ReplayInPlaceEnded(Session* s);
+
 // dispatch.cpp: waits until every call from another thread that may have
 // found a just-unpublished session holds its registration's in_flight
 // count; false if `until` passed first.

@@ -27,6 +27,9 @@ void PlatformInit() {
   if (cpu.avx) mockitnow_vector_mode = 2;  // ymm0-5
 }
 
+// The i386 thunks answer nothing in place: every call goes through C++.
+bool ThunkAnswersReplays() { return false; }
+
 std::string RefuseSignature(const SignatureInfo& sig) {
   return RefuseVectorWiderThanYmm(sig.max_vector_size, "Win32", "xmm/ymm0-5");
 }

@@ -143,19 +143,97 @@
         movq    \off+24(\a), %rax            /* the constant, widened         */
         .endm
 
-/* RETURN_ANSWER miss: the tail of an answer in place, the caller's rax
- * pushed before ANSWER_FROM and still on top: drop it and return with the
- * answer in rax (into the landing from the hook, to the caller from the
- * fast entry); then \miss, ANSWER_FROM's way out, which pops rax back and
- * goes on into the ordinary path that follows the macro. */
-        .macro  RETURN_ANSWER miss
+/* REPLAY_STEP hook: the next call of an ordered replay answered here
+ * (src/replay_in_place.cpp says when a step is in place and what it
+ * stands for). Entered with the caller's rax pushed; r11 = (hook, hook=1)
+ * scratch, or (fast entry, hook=0) this stub's answer slot. If the step
+ * mockitnow_replay_next points at is for this function (its hook site at
+ * 16(%rsp) once r10 is pushed too, or this slot), for this thread's
+ * session outside MockItNow, takes these argument registers (each
+ * masked to its width) and was not called yet, the step is claimed by
+ * moving mockitnow_replay_next to the next one with a cmpxchg, so that a
+ * signal handler's call between these checks and the move cannot take it
+ * as well, the call is counted as the trampoline would count it, and the
+ * constant is returned: from the hook into mockitnow_answer_landing, from
+ * the fast entry to the caller. Otherwise it falls through with rax still
+ * pushed and r10, r11 as they were.
+ *
+ * Step (96 bytes): 0 shape, 8 &count, 16 values[4], 48 masks[4], 80 bits.
+ * Shape: 0 session, 8 site, 16 slot, 24 &calls. */
+        .macro  REPLAY_STEP hook
+        pushq   %r10                         /* a second scratch register     */
+        .cfi_adjust_cfa_offset 8
+        movq    mockitnow_replay_next(%rip), %r10 /* the replay's next step   */
+        testq   %r10, %r10                   /* none in place?                */
+        jz      .Lrs_miss\@
+        movq    0(%r10), %rax                /* its function's shape          */
+        testq   %rax, %rax                   /* null: C++ answers this step   */
+        jz      .Lrs_miss\@
+        .if \hook
+        movq    16(%rsp), %r11               /* the site (above r10 and rax)  */
+        cmpq    %r11, 8(%rax)                /* the step's function?          */
+        jne     .Lrs_miss\@
+        .else
+        cmpq    %r11, 16(%rax)               /* the step's function's slot?   */
+        jne     .Lrs_miss\@
+        .endif
+        /* r11 is scratch from here; the fast entry's is 16(shape) again. */
+        movq    _ZZN9MockItNow8internal10ThisThreadEvE5state@gottpoff(%rip), %r11
+                                             /* ^ ThreadState's offset to fs  */
+        cmpb    $0, %fs:(%r11)               /* guard: inside MockItNow?      */
+        jne     .Lrs_miss_r11\@              /* yes: its calls run for real   */
+        movq    %fs:8(%r11), %r11            /* this thread's session         */
+        cmpq    %r11, 0(%rax)                /* the step's (never null)?      */
+        jne     .Lrs_miss_r11\@
+        movq    48(%r10), %r11               /* argument 1's mask             */
+        andq    %rdi, %r11                   /* its bits of rdi               */
+        cmpq    16(%r10), %r11               /* the recorded value?           */
+        jne     .Lrs_miss_r11\@
+        movq    56(%r10), %r11               /* argument 2: rsi               */
+        andq    %rsi, %r11
+        cmpq    24(%r10), %r11
+        jne     .Lrs_miss_r11\@
+        movq    64(%r10), %r11               /* argument 3: rdx               */
+        andq    %rdx, %r11
+        cmpq    32(%r10), %r11
+        jne     .Lrs_miss_r11\@
+        movq    72(%r10), %r11               /* argument 4: rcx               */
+        andq    %rcx, %r11
+        cmpq    40(%r10), %r11
+        jne     .Lrs_miss_r11\@
+        movq    8(%r10), %r11                /* &the expectation's count      */
+        cmpl    $0, (%r11)                   /* taken already (out of order)? */
+        jne     .Lrs_miss_r11\@
+        movq    %r10, %rax                   /* expected: still this step     */
+        leaq    96(%r10), %r11               /* the next one                  */
+        cmpxchgq %r11, mockitnow_replay_next(%rip) /* claim it (rax: now)     */
+        jne     .Lrs_miss_shape\@            /* a handler's call came first   */
+        movq    8(%r10), %rax                /* &count                        */
+        incl    (%rax)                       /* taken by it                   */
+        movq    0(%r10), %rax                /* the shape                     */
+        movq    24(%rax), %rax               /* &Registration::calls          */
+        incl    (%rax)                       /* one more call                 */
+        movq    80(%r10), %rax               /* the constant, widened         */
         .cfi_remember_state
+        popq    %r10                         /* the caller's r10 back         */
+        .cfi_adjust_cfa_offset -8
+        .if \hook
+        leaq    mockitnow_answer_landing(%rip), %r11
+        movq    %r11, 8(%rsp)                /* return there, not to the body */
+        .endif
         addq    $8, %rsp                     /* drop the saved rax            */
         .cfi_adjust_cfa_offset -8
         ret                                  /* answered                      */
         .cfi_restore_state
-\miss\():
-        popq    %rax                         /* the caller's rax back         */
+.Lrs_miss_shape\@:
+        movq    0(%r10), %rax                /* the shape again (rax: the step*/
+                                             /* cmpxchg found)                */
+.Lrs_miss_r11\@:
+        .if !\hook
+        movq    16(%rax), %r11               /* this stub's slot, as it came  */
+        .endif
+.Lrs_miss\@:
+        popq    %r10                         /* the caller's r10 back         */
         .cfi_adjust_cfa_offset -8
         .endm
 
@@ -190,18 +268,28 @@ __fentry__:
          * stub): entry (site >> 4) & 1023 holds the site it answers, then
          * its answer (ANSWER_FROM). The body is skipped: return into
          * mockitnow_answer_landing, whose `ret` goes to the caller (one
-         * mispredicted return, as a redirect's). */
+         * mispredicted return, as a redirect's). Then the next call of an
+         * ordered replay, the same way (REPLAY_STEP). */
         .cfi_adjust_cfa_offset 8
         andl    $0x3ff0, %r11d               /* bits 4-13 of the site, << 4   */
         leaq    mockitnow_site_answer(%rip), %rax
         leaq    (%rax,%r11,4), %r11          /* its entry, 64 bytes each      */
         movq    8(%rsp), %rax                /* the site                      */
         cmpq    %rax, 0(%r11)                /* is the entry this site's?     */
-        jne     .Lslow_pop                   /* no (or empty): ask C++        */
-        ANSWER_FROM %r11, 8, .Lslow_pop      /* rax = the constant, or miss   */
+        jne     .Lreplay                     /* no (or empty): a replay step? */
+        ANSWER_FROM %r11, 8, .Lreplay        /* rax = the constant, or miss   */
         leaq    mockitnow_answer_landing(%rip), %r11
         movq    %r11, 8(%rsp)                /* return there, not to the body */
-        RETURN_ANSWER .Lslow_pop             /* answered, or rax back: on     */
+        .cfi_remember_state
+        addq    $8, %rsp                     /* drop the saved rax            */
+        .cfi_adjust_cfa_offset -8
+        ret                                  /* answered                      */
+        .cfi_restore_state
+.Lreplay:
+        REPLAY_STEP 1                        /* answered, or on: rax pushed   */
+.Lslow_pop:
+        popq    %rax                         /* the caller's rax back         */
+        .cfi_adjust_cfa_offset -8
 
 .Lslow:
         ENTER_AND_SAVE
@@ -300,8 +388,10 @@ mockitnow_fast_stubs:
  * First the answer in place (src/dispatch.cpp says when one is set): if
  * slot k has one that is this thread's to take (ANSWER_FROM), the call is
  * counted and the constant returned to the caller: the caller's `call` is
- * matched by this `ret`. Only rax, which the function's own return
- * overwrites, and r11 are touched; rax is saved until the answer is known.
+ * matched by this `ret`. Then the same for the next call of an ordered
+ * replay (REPLAY_STEP). Only rax, which the function's own return
+ * overwrites, and r11 are touched (and r10, saved and restored); rax is
+ * saved until the answer is known.
  *
  * Otherwise: saves them like __fentry__'s slow path, asks
  * mockitnow_fast_dispatch(k) where to go (the mock's trampoline, or
@@ -321,8 +411,16 @@ mockitnow_fast_entry:
         .cfi_startproc                       /* CFA = rsp + 8: the caller's   */
         pushq   %rax                         /* varargs count: kept for now   */
         .cfi_adjust_cfa_offset 8
-        ANSWER_FROM %r11, 0, .Lfast_no_answer /* rax = the constant, or miss  */
-        RETURN_ANSWER .Lfast_no_answer       /* answered, or rax back: on     */
+        ANSWER_FROM %r11, 0, .Lfast_replay   /* rax = the constant, or miss   */
+        .cfi_remember_state
+        addq    $8, %rsp                     /* drop the saved rax            */
+        .cfi_adjust_cfa_offset -8
+        ret                                  /* answered, to the caller       */
+        .cfi_restore_state
+.Lfast_replay:
+        REPLAY_STEP 0                        /* answered, or on: rax pushed   */
+        popq    %rax                         /* the caller's rax back         */
+        .cfi_adjust_cfa_offset -8
         ENTER                                /* rbp frame, aligned block      */
         SAVE_GPRS                            /* rax is saved: free from here  */
         leaq    mockitnow_fast_answer(%rip), %rax /* answer 0                 */

@@ -28,6 +28,10 @@ void PlatformInit() {
 
 // -pg -mfentry sees every argument register (zmm0-7 in full with AVX-512)
 // and the hidden result pointer: any signature FnTraits accepts can be mocked.
+// fentry-x86_64-sysv.S answers an ordered replay's next call in the hook
+// and in the fast entry (REPLAY_STEP).
+bool ThunkAnswersReplays() { return true; }
+
 std::string RefuseSignature(const SignatureInfo&) { return {}; }
 
 std::uintptr_t* InterruptedPc(void* ucontext) {

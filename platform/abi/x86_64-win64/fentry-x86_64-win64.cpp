@@ -30,6 +30,10 @@ void PlatformInit() {
 // The thunk sees rcx rdx r8 r9, xmm0-5 in full and the stack: every
 // argument of every convention mingw and clang emit for Win64 (the hidden
 // result pointer in rcx, `this` in rcx or, with a hidden result, in rdx).
+// fentry-x86_64-win64.S answers only constant defaults in place, not an
+// ordered replay's steps: those calls go through C++.
+bool ThunkAnswersReplays() { return false; }
+
 std::string RefuseSignature(const SignatureInfo&) { return {}; }
 
 // For the thread holder (platform/os/windows): `context` is a CONTEXT read

@@ -314,6 +314,9 @@ void BindFast(const unsigned char*, Registration*, Session*) {}
 void UnbindFast(const unsigned char*, const Registration*) {}
 FastSlot* FastSlots() { return nullptr; }
 
+// The __cyg_profile_func_enter hook answers nothing in place.
+bool ThunkAnswersReplays() { return false; }
+
 std::string RefuseSignature(const SignatureInfo& sig) {
   if (!sig.backend_ends) {
     return "its translation unit was compiled without this backend's typed ends "
