@@ -119,19 +119,27 @@
         movq    56(%rsp), %r10               /* static chain back             */
         .endm
 
+/* THIS_THREADS_SESSION reg, miss: \reg = this thread's ThreadState::session
+ * (offset 8 of internal::ThisThread()'s thread_local, reached through its
+ * initial-exec TLS offset), or a jump to \miss if the thread is inside
+ * MockItNow (ThreadState::guard, offset 0), whose calls run for real. The
+ * one check every answer given in place makes. */
+        .macro  THIS_THREADS_SESSION reg, miss
+        movq    _ZZN9MockItNow8internal10ThisThreadEvE5state@gottpoff(%rip), \reg
+                                             /* ^ ThreadState's offset to fs  */
+        cmpb    $0, %fs:(\reg)               /* guard: inside MockItNow?      */
+        jne     \miss                        /* yes: its calls run for real   */
+        movq    %fs:8(\reg), \reg            /* this thread's session         */
+        .endm
+
 /* ANSWER_FROM a, off, miss: \off(\a) is a MockitnowFastAnswer (session,
  * &calls, &count, bits; src/dispatch.cpp). If its session is this thread's
- * and the thread is not inside MockItNow (ThreadState::guard at offset 0,
- * ::session at 8, of internal::ThisThread()'s thread_local, reached through
- * its initial-exec TLS offset), counts the call as the trampoline would
+ * and the thread is not inside MockItNow (THIS_THREADS_SESSION), counts the
+ * call as the trampoline would
  * and leaves the constant in rax; else jumps to \miss. Clobbers rax only
  * (the caller has saved it). */
         .macro  ANSWER_FROM a, off, miss
-        movq    _ZZN9MockItNow8internal10ThisThreadEvE5state@gottpoff(%rip), %rax
-                                             /* ^ ThreadState's offset to fs  */
-        cmpb    $0, %fs:(%rax)               /* guard: inside MockItNow?      */
-        jne     \miss                        /* yes: its calls run for real   */
-        movq    %fs:8(%rax), %rax            /* this thread's session         */
+        THIS_THREADS_SESSION %rax, \miss     /* rax = its session, or miss    */
         testq   %rax, %rax                   /* none: no answer is for it     */
         jz      \miss
         cmpq    %rax, \off(\a)               /* the answer's session?         */
@@ -178,11 +186,7 @@
         jne     .Lrs_miss\@
         .endif
         /* r11 is scratch from here; the fast entry's is 16(shape) again. */
-        movq    _ZZN9MockItNow8internal10ThisThreadEvE5state@gottpoff(%rip), %r11
-                                             /* ^ ThreadState's offset to fs  */
-        cmpb    $0, %fs:(%r11)               /* guard: inside MockItNow?      */
-        jne     .Lrs_miss_r11\@              /* yes: its calls run for real   */
-        movq    %fs:8(%r11), %r11            /* this thread's session         */
+        THIS_THREADS_SESSION %r11, .Lrs_miss_r11\@ /* r11 = its session */
         cmpq    %r11, 0(%rax)                /* the step's (never null)?      */
         jne     .Lrs_miss_r11\@
         movq    48(%r10), %r11               /* argument 1's mask             */
