@@ -1,11 +1,12 @@
 // An ordered replay's next call answered by the thunk itself
-// (src/replay_in_place.cpp, REPLAY_STEP in fentry-x86_64-sysv.S): each
+// (src/replay_in_place.cpp, REPLAY_STEP in fentry-x86_64-sysv.S and
+// fentry-x86_64-win64.S): each
 // call is answered as the trampoline would answer it, every call the thunk
 // cannot tell (or that does not match) goes through C++ with the same
 // verdicts and messages, and the counts both keep agree. Over both thunk
 // paths: the hook (the configuration's own instrumentation) and the fast
 // redirect's entry (PATCHABLE, SetFastRedirect). Where the port's thunk
-// answers nothing in place (i386, Win64, -finstrument-functions), the same
+// answers nothing in place (i386, -finstrument-functions), the same
 // tests check that C++ gives the same answers.
 #include <atomic>
 #include <stdexcept>
@@ -48,8 +49,8 @@ MOCKITNOW_RIP_FLAVOUR(Hook, RipHook, false)
 MOCKITNOW_RIP_FLAVOUR(Fast, RipFast, true)
 #undef MOCKITNOW_RIP_FLAVOUR
 
-// Whether this build's thunk answers replay steps (x86-64 System V, the
-// fentry backend): then a call it answered never reaches the trampoline.
+// Whether this build's thunk answers replay steps (x86-64 System V and
+// Win64, the fentry backend): then a call it answered never reaches the trampoline.
 const bool kThunkReplays = MockItNow::internal::ThunkAnswersReplays();
 
 // Every call that reaches the trampoline records its frame with a new

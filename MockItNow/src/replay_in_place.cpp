@@ -1,6 +1,7 @@
 // An ordered replay's next call answered by the thunk itself, without
 // saving a register or entering C++: the steps the thunks read
-// (mockitnow_replay_next; fentry-x86_64-sysv.S, REPLAY_STEP), which session
+// (mockitnow_replay_next; REPLAY_STEP in fentry-x86_64-sysv.S and
+// fentry-x86_64-win64.S), which session
 // owns them, how they are built from its ordered sequence, and how they are
 // kept in step with what Session::Select decides.
 //

@@ -23,6 +23,7 @@
  *     0..31   shadow space for the dispatcher (the Microsoft x64 rule)
  *    32..79   rcx rdx r8 r9 r10 rax
  *    80       the dispatcher's answer
+ *    88       (fast entry) 1 if the vector registers were not saved
  *    96..479  vector registers 0-5, one 64-byte slot each
  * Every push and allocation carries its .seh_* unwind directive: without
  * them an exception passing through (or a stack walk) cannot unwind the
@@ -47,17 +48,33 @@
         .endm
 
 /* ENTER_AND_SAVE: with rsp 16-byte aligned, allocate the frame with its
- * unwind code and store every argument register into it. */
+ * unwind code and store every argument register into it; RESTORE_AND_LEAVE
+ * (below) loads them all back. Each is its integer half and its vector half
+ * (SAVE_GPRS, SAVE_VECS; RESTORE_VECS, RESTORE_GPRS): the fast redirect's
+ * entry skips the vector half for a signature that passes nothing in
+ * vector registers. */
         .macro  ENTER_AND_SAVE
+        ENTER
+        SAVE_GPRS
+        SAVE_VECS
+        .endm
+
+        .macro  ENTER
         subq    $FRAME, %rsp                 /* the frame; rsp stays 16-aligned */
         .seh_stackalloc FRAME
         .seh_endprologue
+        .endm
+
+        .macro  SAVE_GPRS
         movq    %rcx, 32(%rsp)               /* 1st integer argument (this)   */
         movq    %rdx, 40(%rsp)               /* 2nd (the sret slot's neighbour) */
         movq    %r8, 48(%rsp)                /* 3rd integer argument          */
         movq    %r9, 56(%rsp)                /* 4th integer argument          */
         movq    %r10, 64(%rsp)               /* static chain (nested funcs)   */
         movq    %rax, 72(%rsp)               /* not an argument: kept anyway  */
+        .endm
+
+        .macro  SAVE_VECS
         cmpb    $1, mockitnow_vector_mode(%rip) /* which vector width?        */
         ja      .Lsave_zmm\@                 /* 2: AVX-512                    */
         je      .Lsave_ymm\@                 /* 1: AVX                        */
@@ -75,6 +92,11 @@
  * r11 (volatile and never an argument), the frame freed: rsp is back at the
  * entry state. */
         .macro  RESTORE_AND_LEAVE
+        RESTORE_VECS
+        RESTORE_GPRS
+        .endm
+
+        .macro  RESTORE_VECS
         cmpb    $1, mockitnow_vector_mode(%rip) /* restore the same width     */
         ja      .Lload_zmm\@
         je      .Lload_ymm\@
@@ -86,6 +108,9 @@
 .Lload_zmm\@:
         VEC_LOAD vmovups, z                  /* AVX-512: zmm0..zmm5 back      */
 .Lgprs\@:
+        .endm
+
+        .macro  RESTORE_GPRS
         movq    32(%rsp), %rcx               /* integer arguments back        */
         movq    40(%rsp), %rdx
         movq    48(%rsp), %r8
@@ -96,23 +121,32 @@
         addq    $FRAME, %rsp                 /* free the frame                */
         .endm
 
+/* THIS_THREADS_SESSION reg, reg32, miss: \reg = this thread's
+ * ThreadState::session (offset 8 of the state the TEB's TLS slot points to,
+ * at the offset mockitnow_teb_state_offset gives once it is known: 0
+ * before), or a jump to \miss if that is not known yet, the thread has no
+ * state yet (C++ makes it) or it is inside MockItNow (ThreadState::guard,
+ * offset 0), whose calls run for real. \reg32 is \reg's low half. The one
+ * check every answer given in place makes. */
+        .macro  THIS_THREADS_SESSION reg, reg32, miss
+        movl    mockitnow_teb_state_offset(%rip), \reg32 /* TEB offset, or 0  */
+        testl   \reg32, \reg32               /* not known (yet): ask C++      */
+        jz      \miss
+        movq    %gs:(\reg), \reg             /* this thread's ThreadState     */
+        testq   \reg, \reg                   /* none yet: ask C++ (makes it)  */
+        jz      \miss
+        cmpb    $0, (\reg)                   /* guard: inside MockItNow?      */
+        jne     \miss                        /* yes: its calls run for real   */
+        movq    8(\reg), \reg                /* this thread's session         */
+        .endm
+
 /* ANSWER_FROM a, off, miss: \off(\a) is a MockitnowFastAnswer (session,
  * &calls, &count, bits; src/dispatch.cpp). If its session is this thread's
- * and the thread is not inside MockItNow (ThreadState::guard at offset 0,
- * ::session at 8, of the state the TEB's TLS slot points to, at the offset
- * mockitnow_teb_state_offset gives once it is known: 0 before), counts the
+ * and the thread is not inside MockItNow (THIS_THREADS_SESSION), counts the
  * call as the trampoline would and leaves the constant in rax; else jumps
  * to \miss. Clobbers rax only (the caller has saved it). */
         .macro  ANSWER_FROM a, off, miss
-        movl    mockitnow_teb_state_offset(%rip), %eax /* TEB offset, or 0    */
-        testl   %eax, %eax                   /* not known (yet): ask C++      */
-        jz      \miss
-        movq    %gs:(%rax), %rax             /* this thread's ThreadState     */
-        testq   %rax, %rax                   /* none yet: ask C++ (makes it)  */
-        jz      \miss
-        cmpb    $0, (%rax)                   /* guard: inside MockItNow?      */
-        jne     \miss                        /* yes: its calls run for real   */
-        movq    8(%rax), %rax                /* this thread's session         */
+        THIS_THREADS_SESSION %rax, %eax, \miss /* rax = its session, or miss  */
         testq   %rax, %rax                   /* none: no answer is for it     */
         jz      \miss
         cmpq    %rax, \off(\a)               /* the answer's session?         */
@@ -122,6 +156,93 @@
         movq    \off+16(\a), %rax            /* &default behaviour's count    */
         incl    (%rax)                       /* taken by it                   */
         movq    \off+24(\a), %rax            /* the constant, widened         */
+        .endm
+
+/* REPLAY_STEP hook: the next call of an ordered replay answered here
+ * (src/replay_in_place.cpp says when a step is in place and what it
+ * stands for). Entered with the caller's rax pushed; r11 = (hook, hook=1)
+ * scratch, or (fast entry, hook=0) this stub's answer slot. If the step
+ * mockitnow_replay_next points at is for this function (its hook site at
+ * 16(%rsp) once r10 is pushed too, or this slot), for this thread's
+ * session outside MockItNow, takes these argument registers (rcx rdx r8
+ * r9: a step's values are its first four parameters, `this` first, each
+ * masked to its width, whose upper register bits the caller leaves
+ * undefined) and was not called yet, the step is claimed by moving
+ * mockitnow_replay_next to the next one with a cmpxchg (as on System V:
+ * a call this thread makes between the checks and the move cannot take the
+ * same step as well), the call is counted as the trampoline would count it, and the
+ * constant is returned: from the hook into mockitnow_answer_landing, from
+ * the fast entry to the caller. Otherwise it falls through with rax still
+ * pushed and r10, r11 as they were.
+ *
+ * Step (96 bytes): 0 shape, 8 &count, 16 values[4], 48 masks[4], 80 bits.
+ * Shape: 0 session, 8 site, 16 slot, 24 &calls. A leaf's pushes: no unwind
+ * code, as for the rest of the thunk's leaf part. */
+        .macro  REPLAY_STEP hook
+        pushq   %r10                         /* a second scratch register     */
+        movq    mockitnow_replay_next(%rip), %r10 /* the replay's next step   */
+        testq   %r10, %r10                   /* none in place?                */
+        jz      .Lrs_miss\@
+        movq    0(%r10), %rax                /* its function's shape          */
+        testq   %rax, %rax                   /* null: C++ answers this step   */
+        jz      .Lrs_miss\@
+        .if \hook
+        movq    16(%rsp), %r11               /* the site (above r10 and rax)  */
+        cmpq    %r11, 8(%rax)                /* the step's function?          */
+        jne     .Lrs_miss\@
+        .else
+        cmpq    %r11, 16(%rax)               /* the step's function's slot?   */
+        jne     .Lrs_miss\@
+        .endif
+        /* r11 is scratch from here; the fast entry's is 16(shape) again. */
+        THIS_THREADS_SESSION %r11, %r11d, .Lrs_miss_r11\@ /* r11 = its session */
+        cmpq    %r11, 0(%rax)                /* the step's (never null)?      */
+        jne     .Lrs_miss_r11\@
+        movq    48(%r10), %r11               /* argument 1's mask             */
+        andq    %rcx, %r11                   /* its bits of rcx               */
+        cmpq    16(%r10), %r11               /* the recorded value?           */
+        jne     .Lrs_miss_r11\@
+        movq    56(%r10), %r11               /* argument 2: rdx               */
+        andq    %rdx, %r11
+        cmpq    24(%r10), %r11
+        jne     .Lrs_miss_r11\@
+        movq    64(%r10), %r11               /* argument 3: r8                */
+        andq    %r8, %r11
+        cmpq    32(%r10), %r11
+        jne     .Lrs_miss_r11\@
+        movq    72(%r10), %r11               /* argument 4: r9                */
+        andq    %r9, %r11
+        cmpq    40(%r10), %r11
+        jne     .Lrs_miss_r11\@
+        movq    8(%r10), %r11                /* &the expectation's count      */
+        cmpl    $0, (%r11)                   /* taken already (out of order)? */
+        jne     .Lrs_miss_r11\@
+        movq    %r10, %rax                   /* expected: still this step     */
+        leaq    96(%r10), %r11               /* the next one                  */
+        cmpxchgq %r11, mockitnow_replay_next(%rip) /* claim it (rax: now)     */
+        jne     .Lrs_miss_shape\@            /* another call came first       */
+        movq    8(%r10), %rax                /* &count                        */
+        incl    (%rax)                       /* taken by it                   */
+        movq    0(%r10), %rax                /* the shape                     */
+        movq    24(%rax), %rax               /* &Registration::calls          */
+        incl    (%rax)                       /* one more call                 */
+        movq    80(%r10), %rax               /* the constant, widened         */
+        popq    %r10                         /* the caller's r10 back         */
+        .if \hook
+        leaq    mockitnow_answer_landing(%rip), %r11
+        movq    %r11, 8(%rsp)                /* return there, not to the body */
+        .endif
+        addq    $8, %rsp                     /* drop the saved rax            */
+        ret                                  /* answered                      */
+.Lrs_miss_shape\@:
+        movq    0(%r10), %rax                /* the shape again (rax: the step*/
+                                             /* cmpxchg found)                */
+.Lrs_miss_r11\@:
+        .if !\hook
+        movq    16(%rax), %r11               /* this stub's slot, as it came  */
+        .endif
+.Lrs_miss\@:
+        popq    %r10                         /* the caller's r10 back         */
         .endm
 
         .text
@@ -155,19 +276,21 @@ __fentry__:
          * (site >> 4) & 1023 holds the site it answers, then its answer
          * (ANSWER_FROM). The body is skipped: return into
          * mockitnow_answer_landing, whose `ret` goes to the caller (one
-         * mispredicted return, as a redirect's). */
+         * mispredicted return, as a redirect's). Then the next call of an
+         * ordered replay, the same way (REPLAY_STEP). */
         andl    $0x3ff0, %r11d               /* bits 4-13 of the site, << 4   */
         leaq    mockitnow_site_answer(%rip), %rax
         leaq    (%rax,%r11,4), %r11          /* its entry, 64 bytes each      */
         movq    8(%rsp), %rax                /* the site                      */
         cmpq    %rax, 0(%r11)                /* is the entry this site's?     */
-        jne     .Lslow_pop                   /* no (or empty): ask C++        */
-        ANSWER_FROM %r11, 8, .Lslow_pop      /* rax = the constant, or miss   */
+        jne     .Lreplay                     /* no (or empty): a replay step? */
+        ANSWER_FROM %r11, 8, .Lreplay        /* rax = the constant, or miss   */
         leaq    mockitnow_answer_landing(%rip), %r11
         movq    %r11, 8(%rsp)                /* return there, not to the body */
         addq    $8, %rsp                     /* drop the saved rax            */
         ret                                  /* to the landing, answered      */
-.Lslow_pop:
+.Lreplay:
+        REPLAY_STEP 1                        /* answered, or on: rax pushed   */
         popq    %rax                         /* rax back                      */
         jmp     mockitnow_penter_slow        /* ask the dispatcher            */
 
@@ -239,17 +362,19 @@ mockitnow_fast_stubs:                        /* leaves without a frame        */
 
 /* The common fast path, first its leaf part: the answer in place, if slot
  * k has one that is this thread's to take (ANSWER_FROM): counted, and the
- * constant returned to the caller, whose `call` this `ret` matches. rax is
- * saved until the answer is known. Otherwise r11 becomes k and the framed
- * part below asks C++. */
+ * constant returned to the caller, whose `call` this `ret` matches. Then
+ * the same for the next call of an ordered replay (REPLAY_STEP). rax is
+ * saved until the answer is known, r10 inside REPLAY_STEP. Otherwise r11
+ * becomes k and the framed part below asks C++. */
         .def    mockitnow_fast_in_place; .scl 3; .type 32; .endef
         .p2align 4
 mockitnow_fast_in_place:
         pushq   %rax                         /* kept for the other way        */
-        ANSWER_FROM %r11, 0, .Lfast_no_answer /* rax = the constant, or miss  */
+        ANSWER_FROM %r11, 0, .Lfast_replay   /* rax = the constant, or miss   */
         addq    $8, %rsp                     /* drop the saved rax            */
         ret                                  /* to the caller, answered       */
-.Lfast_no_answer:
+.Lfast_replay:
+        REPLAY_STEP 0                        /* answered, or on: rax pushed   */
         leaq    mockitnow_fast_answer(%rip), %rax /* answer 0                 */
         subq    %rax, %r11                   /* 32 * k                        */
         shrq    $5, %r11                     /* k: the slot index             */
@@ -261,19 +386,37 @@ mockitnow_fast_in_place:
  * body just after the pad), restores and jumps there with the caller's
  * return address on top of the stack, untouched. The entry state is a
  * function's (rsp 8 mod 16), so the frame is 8 bytes larger to keep the
- * dispatcher's call aligned. */
+ * dispatcher's call aligned. When mockitnow_fast_novec[k] says the slot's
+ * function takes nothing in vector registers (no floating-point, vector or
+ * small-class parameter), xmm0-5 are neither saved nor restored: at the
+ * call they hold nothing the function may read, and the other vector
+ * registers are the callee's to keep (xmm6-15) or hold no argument. The
+ * choice made at entry is kept in the frame (offset 88), so the restore
+ * matches it even if the flag changes meanwhile. */
         .def    mockitnow_fast_entry; .scl 3; .type 32; .endef
         .p2align 4
 mockitnow_fast_entry:
         .seh_proc mockitnow_fast_entry
         subq    $8, %rsp                     /* realign: rsp 16-aligned again */
         .seh_stackalloc 8
-        ENTER_AND_SAVE
+        ENTER                                /* the frame, its unwind code    */
+        SAVE_GPRS                            /* rax is saved: free from here  */
+        leaq    mockitnow_fast_novec(%rip), %rax /* per-slot flags            */
+        movzbl  (%rax,%r11), %eax            /* 1: no vector arguments        */
+        movq    %rax, 88(%rsp)               /* keep the choice for restoring */
+        testl   %eax, %eax                   /* vector arguments possible?    */
+        jnz     .Lfast_novec_save            /* no: leave the vector regs be  */
+        SAVE_VECS                            /* yes: save xmm/ymm/zmm0-5      */
+.Lfast_novec_save:
         movl    %r11d, %ecx                  /* the argument: the slot index  */
         leaq    FRAME+8(%rsp), %rdx          /* and where the caller's return address is (above the realignment) */
         call    mockitnow_fast_dispatch      /* C++: the address to go to     */
         movq    %rax, 80(%rsp)               /* keep the answer               */
-        RESTORE_AND_LEAVE
+        cmpq    $0, 88(%rsp)                 /* were the vector regs saved?   */
+        jne     .Lfast_novec_load            /* no: nothing to load back      */
+        RESTORE_VECS                         /* yes: all of them, bit for bit */
+.Lfast_novec_load:
+        RESTORE_GPRS                         /* integer arguments, r11 answer */
         addq    $8, %rsp                     /* rsp -> return into the caller */
         jmp     *%r11                        /* mock or body; ret -> caller   */
         .seh_endproc

@@ -30,9 +30,11 @@ void PlatformInit() {
 // The thunk sees rcx rdx r8 r9, xmm0-5 in full and the stack: every
 // argument of every convention mingw and clang emit for Win64 (the hidden
 // result pointer in rcx, `this` in rcx or, with a hidden result, in rdx).
-// fentry-x86_64-win64.S answers only constant defaults in place, not an
-// ordered replay's steps: those calls go through C++.
-bool ThunkAnswersReplays() { return false; }
+// fentry-x86_64-win64.S answers an ordered replay's steps in place as the
+// System V thunk does, comparing rcx rdx r8 r9: a Win64 call passes its
+// first four parameters in those whatever their types, and the steps hold
+// only integer, enum and pointer parameters, each under its width's mask.
+bool ThunkAnswersReplays() { return true; }
 
 std::string RefuseSignature(const SignatureInfo&) { return {}; }
 

@@ -47,10 +47,10 @@
 
 // Per fast stub: 1 when the function its slot is bound to has no parameter
 // that can arrive in a vector register (SignatureInfo::vector_args), so the
-// x86-64 System V fast entry saves and restores only the integer argument
-// registers. 0, the safe default, saves everything. It describes the slot's
-// function, which a slot keeps for good, so it is set at every bind and
-// never reset. (The Win64 entry saves everything and does not read it.)
+// x86-64 fast entries (System V and Win64) save and restore only the
+// integer argument registers. 0, the safe default, saves everything. It
+// describes the slot's function, which a slot keeps for good, so it is set
+// at every bind and never reset.
 extern "C" {
 __attribute__((visibility("hidden"))) unsigned char mockitnow_fast_novec[256] = {};
 }
