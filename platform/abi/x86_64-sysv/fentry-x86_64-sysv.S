@@ -119,12 +119,13 @@
         movq    56(%rsp), %r10               /* static chain back             */
         .endm
 
-/* THIS_THREADS_SESSION reg, miss: \reg = this thread's ThreadState::session
- * (offset 8 of internal::ThisThread()'s thread_local, reached through its
- * initial-exec TLS offset), or a jump to \miss if the thread is inside
- * MockItNow (ThreadState::guard, offset 0), whose calls run for real. The
- * one check every answer given in place makes. */
-        .macro  THIS_THREADS_SESSION reg, miss
+/* THIS_THREADS_SESSION reg, reg32, miss: \reg = this thread's
+ * ThreadState::session (offset 8 of internal::ThisThread()'s thread_local,
+ * reached through its initial-exec TLS offset), or a jump to \miss if the
+ * thread is inside MockItNow (ThreadState::guard, offset 0), whose calls
+ * run for real. The one check every answer given in place makes (\reg32 is
+ * unused here). */
+        .macro  THIS_THREADS_SESSION reg, reg32, miss
         movq    _ZZN9MockItNow8internal10ThisThreadEvE5state@gottpoff(%rip), \reg
                                              /* ^ ThreadState's offset to fs  */
         cmpb    $0, %fs:(\reg)               /* guard: inside MockItNow?      */
@@ -132,114 +133,20 @@
         movq    %fs:8(\reg), \reg            /* this thread's session         */
         .endm
 
-/* ANSWER_FROM a, off, miss: \off(\a) is a MockitnowFastAnswer (session,
- * &calls, &count, bits; src/dispatch.cpp). If its session is this thread's
- * and the thread is not inside MockItNow (THIS_THREADS_SESSION), counts the
- * call as the trampoline would
- * and leaves the constant in rax; else jumps to \miss. Clobbers rax only
- * (the caller has saved it). */
-        .macro  ANSWER_FROM a, off, miss
-        THIS_THREADS_SESSION %rax, \miss     /* rax = its session, or miss    */
-        testq   %rax, %rax                   /* none: no answer is for it     */
-        jz      \miss
-        cmpq    %rax, \off(\a)               /* the answer's session?         */
-        jne     \miss                        /* another (or none): ask C++    */
-        movq    \off+8(\a), %rax             /* &Registration::calls          */
-        incl    (%rax)                       /* one more call                 */
-        movq    \off+16(\a), %rax            /* &default behaviour's count    */
-        incl    (%rax)                       /* taken by it                   */
-        movq    \off+24(\a), %rax            /* the constant, widened         */
+/* The unwind directives of in-place-x86_64.inc's pushes, pops and returns. */
+        .macro  CFA_ADJUST n
+        .cfi_adjust_cfa_offset \n
+        .endm
+        .macro  CFA_REMEMBER
+        .cfi_remember_state
+        .endm
+        .macro  CFA_RESTORE
+        .cfi_restore_state
         .endm
 
-/* REPLAY_STEP hook: the next call of an ordered replay answered here
- * (src/replay_in_place.cpp says when a step is in place and what it
- * stands for). Entered with the caller's rax pushed; r11 = (hook, hook=1)
- * scratch, or (fast entry, hook=0) this stub's answer slot. If the step
- * mockitnow_replay_next points at is for this function (its hook site at
- * 16(%rsp) once r10 is pushed too, or this slot), for this thread's
- * session outside MockItNow, takes these argument registers (each
- * masked to its width) and was not called yet, the step is claimed by
- * moving mockitnow_replay_next to the next one with a cmpxchg, so that a
- * signal handler's call between these checks and the move cannot take it
- * as well, the call is counted as the trampoline would count it, and the
- * constant is returned: from the hook into mockitnow_answer_landing, from
- * the fast entry to the caller. Otherwise it falls through with rax still
- * pushed and r10, r11 as they were.
- *
- * Step (96 bytes): 0 shape, 8 &count, 16 values[4], 48 masks[4], 80 bits.
- * Shape: 0 session, 8 site, 16 slot, 24 &calls. */
-        .macro  REPLAY_STEP hook
-        pushq   %r10                         /* a second scratch register     */
-        .cfi_adjust_cfa_offset 8
-        movq    mockitnow_replay_next(%rip), %r10 /* the replay's next step   */
-        testq   %r10, %r10                   /* none in place?                */
-        jz      .Lrs_miss\@
-        movq    0(%r10), %rax                /* its function's shape          */
-        testq   %rax, %rax                   /* null: C++ answers this step   */
-        jz      .Lrs_miss\@
-        .if \hook
-        movq    16(%rsp), %r11               /* the site (above r10 and rax)  */
-        cmpq    %r11, 8(%rax)                /* the step's function?          */
-        jne     .Lrs_miss\@
-        .else
-        cmpq    %r11, 16(%rax)               /* the step's function's slot?   */
-        jne     .Lrs_miss\@
-        .endif
-        /* r11 is scratch from here; the fast entry's is 16(shape) again. */
-        THIS_THREADS_SESSION %r11, .Lrs_miss_r11\@ /* r11 = its session */
-        cmpq    %r11, 0(%rax)                /* the step's (never null)?      */
-        jne     .Lrs_miss_r11\@
-        movq    48(%r10), %r11               /* argument 1's mask             */
-        andq    %rdi, %r11                   /* its bits of rdi               */
-        cmpq    16(%r10), %r11               /* the recorded value?           */
-        jne     .Lrs_miss_r11\@
-        movq    56(%r10), %r11               /* argument 2: rsi               */
-        andq    %rsi, %r11
-        cmpq    24(%r10), %r11
-        jne     .Lrs_miss_r11\@
-        movq    64(%r10), %r11               /* argument 3: rdx               */
-        andq    %rdx, %r11
-        cmpq    32(%r10), %r11
-        jne     .Lrs_miss_r11\@
-        movq    72(%r10), %r11               /* argument 4: rcx               */
-        andq    %rcx, %r11
-        cmpq    40(%r10), %r11
-        jne     .Lrs_miss_r11\@
-        movq    8(%r10), %r11                /* &the expectation's count      */
-        cmpl    $0, (%r11)                   /* taken already (out of order)? */
-        jne     .Lrs_miss_r11\@
-        movq    %r10, %rax                   /* expected: still this step     */
-        leaq    96(%r10), %r11               /* the next one                  */
-        cmpxchgq %r11, mockitnow_replay_next(%rip) /* claim it (rax: now)     */
-        jne     .Lrs_miss_shape\@            /* a handler's call came first   */
-        movq    8(%r10), %rax                /* &count                        */
-        incl    (%rax)                       /* taken by it                   */
-        movq    0(%r10), %rax                /* the shape                     */
-        movq    24(%rax), %rax               /* &Registration::calls          */
-        incl    (%rax)                       /* one more call                 */
-        movq    80(%r10), %rax               /* the constant, widened         */
-        .cfi_remember_state
-        popq    %r10                         /* the caller's r10 back         */
-        .cfi_adjust_cfa_offset -8
-        .if \hook
-        leaq    mockitnow_answer_landing(%rip), %r11
-        movq    %r11, 8(%rsp)                /* return there, not to the body */
-        .endif
-        addq    $8, %rsp                     /* drop the saved rax            */
-        .cfi_adjust_cfa_offset -8
-        ret                                  /* answered                      */
-        .cfi_restore_state
-.Lrs_miss_shape\@:
-        movq    0(%r10), %rax                /* the shape again (rax: the step*/
-                                             /* cmpxchg found)                */
-.Lrs_miss_r11\@:
-        .if !\hook
-        movq    16(%rax), %r11               /* this stub's slot, as it came  */
-        .endif
-.Lrs_miss\@:
-        popq    %r10                         /* the caller's r10 back         */
-        .cfi_adjust_cfa_offset -8
-        .endm
+/* ANSWER_FROM (a constant default) and REPLAY_STEP (an ordered replay's
+ * next call), shared with the Win64 thunk. */
+#include "platform/isa/x86/in-place-x86_64.inc"
 
         .text
         .globl  __fentry__
@@ -290,7 +197,7 @@ __fentry__:
         ret                                  /* answered                      */
         .cfi_restore_state
 .Lreplay:
-        REPLAY_STEP 1                        /* answered, or on: rax pushed   */
+        REPLAY_STEP 1, %rdi, %rsi, %rdx, %rcx /* answered, or on: rax pushed  */
 .Lslow_pop:
         popq    %rax                         /* the caller's rax back         */
         .cfi_adjust_cfa_offset -8
@@ -422,7 +329,7 @@ mockitnow_fast_entry:
         ret                                  /* answered, to the caller       */
         .cfi_restore_state
 .Lfast_replay:
-        REPLAY_STEP 0                        /* answered, or on: rax pushed   */
+        REPLAY_STEP 0, %rdi, %rsi, %rdx, %rcx /* answered, or on: rax pushed  */
         popq    %rax                         /* the caller's rax back         */
         .cfi_adjust_cfa_offset -8
         ENTER                                /* rbp frame, aligned block      */

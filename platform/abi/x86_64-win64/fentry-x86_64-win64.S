@@ -140,110 +140,20 @@
         movq    8(\reg), \reg                /* this thread's session         */
         .endm
 
-/* ANSWER_FROM a, off, miss: \off(\a) is a MockitnowFastAnswer (session,
- * &calls, &count, bits; src/dispatch.cpp). If its session is this thread's
- * and the thread is not inside MockItNow (THIS_THREADS_SESSION), counts the
- * call as the trampoline would and leaves the constant in rax; else jumps
- * to \miss. Clobbers rax only (the caller has saved it). */
-        .macro  ANSWER_FROM a, off, miss
-        THIS_THREADS_SESSION %rax, %eax, \miss /* rax = its session, or miss  */
-        testq   %rax, %rax                   /* none: no answer is for it     */
-        jz      \miss
-        cmpq    %rax, \off(\a)               /* the answer's session?         */
-        jne     \miss                        /* another (or none): ask C++    */
-        movq    \off+8(\a), %rax             /* &Registration::calls          */
-        incl    (%rax)                       /* one more call                 */
-        movq    \off+16(\a), %rax            /* &default behaviour's count    */
-        incl    (%rax)                       /* taken by it                   */
-        movq    \off+24(\a), %rax            /* the constant, widened         */
+/* in-place-x86_64.inc's pushes and pops are a leaf's, before any frame:
+ * SEH needs no unwind code for them (as for the site filter's push). */
+        .macro  CFA_ADJUST n
+        .endm
+        .macro  CFA_REMEMBER
+        .endm
+        .macro  CFA_RESTORE
         .endm
 
-/* REPLAY_STEP hook: the next call of an ordered replay answered here
- * (src/replay_in_place.cpp says when a step is in place and what it
- * stands for). Entered with the caller's rax pushed; r11 = (hook, hook=1)
- * scratch, or (fast entry, hook=0) this stub's answer slot. If the step
- * mockitnow_replay_next points at is for this function (its hook site at
- * 16(%rsp) once r10 is pushed too, or this slot), for this thread's
- * session outside MockItNow, takes these argument registers (rcx rdx r8
- * r9: a step's values are its first four parameters, `this` first, each
- * masked to its width, whose upper register bits the caller leaves
- * undefined) and was not called yet, the step is claimed by moving
- * mockitnow_replay_next to the next one with a cmpxchg (as on System V:
- * a call this thread makes between the checks and the move cannot take the
- * same step as well), the call is counted as the trampoline would count it, and the
- * constant is returned: from the hook into mockitnow_answer_landing, from
- * the fast entry to the caller. Otherwise it falls through with rax still
- * pushed and r10, r11 as they were.
- *
- * Step (96 bytes): 0 shape, 8 &count, 16 values[4], 48 masks[4], 80 bits.
- * Shape: 0 session, 8 site, 16 slot, 24 &calls. A leaf's pushes: no unwind
- * code, as for the rest of the thunk's leaf part. */
-        .macro  REPLAY_STEP hook
-        pushq   %r10                         /* a second scratch register     */
-        movq    mockitnow_replay_next(%rip), %r10 /* the replay's next step   */
-        testq   %r10, %r10                   /* none in place?                */
-        jz      .Lrs_miss\@
-        movq    0(%r10), %rax                /* its function's shape          */
-        testq   %rax, %rax                   /* null: C++ answers this step   */
-        jz      .Lrs_miss\@
-        .if \hook
-        movq    16(%rsp), %r11               /* the site (above r10 and rax)  */
-        cmpq    %r11, 8(%rax)                /* the step's function?          */
-        jne     .Lrs_miss\@
-        .else
-        cmpq    %r11, 16(%rax)               /* the step's function's slot?   */
-        jne     .Lrs_miss\@
-        .endif
-        /* r11 is scratch from here; the fast entry's is 16(shape) again. */
-        THIS_THREADS_SESSION %r11, %r11d, .Lrs_miss_r11\@ /* r11 = its session */
-        cmpq    %r11, 0(%rax)                /* the step's (never null)?      */
-        jne     .Lrs_miss_r11\@
-        movq    48(%r10), %r11               /* argument 1's mask             */
-        andq    %rcx, %r11                   /* its bits of rcx               */
-        cmpq    16(%r10), %r11               /* the recorded value?           */
-        jne     .Lrs_miss_r11\@
-        movq    56(%r10), %r11               /* argument 2: rdx               */
-        andq    %rdx, %r11
-        cmpq    24(%r10), %r11
-        jne     .Lrs_miss_r11\@
-        movq    64(%r10), %r11               /* argument 3: r8                */
-        andq    %r8, %r11
-        cmpq    32(%r10), %r11
-        jne     .Lrs_miss_r11\@
-        movq    72(%r10), %r11               /* argument 4: r9                */
-        andq    %r9, %r11
-        cmpq    40(%r10), %r11
-        jne     .Lrs_miss_r11\@
-        movq    8(%r10), %r11                /* &the expectation's count      */
-        cmpl    $0, (%r11)                   /* taken already (out of order)? */
-        jne     .Lrs_miss_r11\@
-        movq    %r10, %rax                   /* expected: still this step     */
-        leaq    96(%r10), %r11               /* the next one                  */
-        cmpxchgq %r11, mockitnow_replay_next(%rip) /* claim it (rax: now)     */
-        jne     .Lrs_miss_shape\@            /* another call came first       */
-        movq    8(%r10), %rax                /* &count                        */
-        incl    (%rax)                       /* taken by it                   */
-        movq    0(%r10), %rax                /* the shape                     */
-        movq    24(%rax), %rax               /* &Registration::calls          */
-        incl    (%rax)                       /* one more call                 */
-        movq    80(%r10), %rax               /* the constant, widened         */
-        popq    %r10                         /* the caller's r10 back         */
-        .if \hook
-        leaq    mockitnow_answer_landing(%rip), %r11
-        movq    %r11, 8(%rsp)                /* return there, not to the body */
-        .endif
-        addq    $8, %rsp                     /* drop the saved rax            */
-        ret                                  /* answered                      */
-.Lrs_miss_shape\@:
-        movq    0(%r10), %rax                /* the shape again (rax: the step*/
-                                             /* cmpxchg found)                */
-.Lrs_miss_r11\@:
-        .if !\hook
-        movq    16(%rax), %r11               /* this stub's slot, as it came  */
-        .endif
-.Lrs_miss\@:
-        popq    %r10                         /* the caller's r10 back         */
-        .endm
+/* ANSWER_FROM (a constant default) and REPLAY_STEP (an ordered replay's
+ * next call), shared with the System V thunk; REPLAY_STEP compares rcx rdx
+ * r8 r9, where a Win64 call passes its first four parameters whatever
+ * their types (the steps hold only integer, enum and pointer ones). */
+#include "platform/isa/x86/in-place-x86_64.inc"
 
         .text
 /* The fast path: a leaf with no frame, so it needs no unwind information
@@ -290,7 +200,7 @@ __fentry__:
         addq    $8, %rsp                     /* drop the saved rax            */
         ret                                  /* to the landing, answered      */
 .Lreplay:
-        REPLAY_STEP 1                        /* answered, or on: rax pushed   */
+        REPLAY_STEP 1, %rcx, %rdx, %r8, %r9  /* answered, or on: rax pushed   */
         popq    %rax                         /* rax back                      */
         jmp     mockitnow_penter_slow        /* ask the dispatcher            */
 
@@ -374,7 +284,7 @@ mockitnow_fast_in_place:
         addq    $8, %rsp                     /* drop the saved rax            */
         ret                                  /* to the caller, answered       */
 .Lfast_replay:
-        REPLAY_STEP 0                        /* answered, or on: rax pushed   */
+        REPLAY_STEP 0, %rcx, %rdx, %r8, %r9  /* answered, or on: rax pushed   */
         leaq    mockitnow_fast_answer(%rip), %rax /* answer 0                 */
         subq    %rax, %r11                   /* 32 * k                        */
         shrq    $5, %r11                     /* k: the slot index             */
