@@ -74,29 +74,48 @@ double Mocked(long n, bool fast) {
 double MockedReturn(long n) { return Mocked<&Subject_mocked>(n, false); }
 double MockedReturnFast(long n) { return Mocked<&Subject_fast>(n, true); }
 
-// REPLAY of `n` recorded calls, in record/replay cycles of at most 10 000
-// (the Linux BM_ReplayStrict's length); only the replay is timed.
-double ReplayStrict(long n) {
+// REPLAY of `n` recorded calls of F, in record/replay cycles of at most
+// 10 000 (the Linux BM_ReplayStrict's length); only the replay is timed.
+// What the Mockers report (printed): a replay that reported a failure
+// measured something else.
+struct CountFailures : MockItNow::Reporter {
+  unsigned count = 0;
+  void ReportFailure(const MockItNow::Failure& failure) override {
+    ++count;
+    std::fprintf(stderr, "%s\n", failure.message.c_str());
+  }
+};
+
+template <int (*F)(int)>
+double Replay(long n, bool fast) {
+  CountFailures failures;
+  MockItNow::Reporter* previous = MockItNow::SetReporter(&failures);
   double seconds = 0;
   for (long done = 0; done < n;) {
     const long calls = std::min(n - done, 10000L);
     MockItNow::Mocker mocker;
-    mocker.Register(&Subject_mocked, "Subject_mocked");
+    mocker.SetFastRedirect(fast);
+    mocker.Register(F, "Subject");
     MOCKITNOW_RECORD {
-      for (long i = 0; i < calls; ++i) Subject_mocked(static_cast<int>(i));
+      for (long i = 0; i < calls; ++i) F(static_cast<int>(i));
     }
     const auto t0 = Clock::now();
     MOCKITNOW_REPLAY {
       for (long i = 0; i < calls; ++i) {
-        int r = Subject_mocked(static_cast<int>(i));
+        int r = F(static_cast<int>(i));
         Keep(r);
       }
     }
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     done += calls;
   }
+  MockItNow::SetReporter(previous);
+  Check(failures.count == 0, "the replay reported failures");
   return seconds;
 }
+double ReplayStrict(long n) { return Replay<&Subject_mocked>(n, false); }
+// The same through the fast redirect's entry (PATCHABLE, SetFastRedirect).
+double ReplayStrictFast(long n) { return Replay<&Subject_fast>(n, true); }
 
 double HippoMocksFree(long n) {
   MockRepository mocks;
@@ -123,6 +142,7 @@ int main(int argc, char** argv) {
       {"BM_MockedReturn", &MockedReturn},
       {"BM_MockedReturnFast", &MockedReturnFast},
       {"BM_ReplayStrict", &ReplayStrict},
+      {"BM_ReplayStrictFast", &ReplayStrictFast},
       {"BM_HippoMocksFree", &HippoMocksFree},
   };
   for (Bench& b : benches) {  // calibrate: about `target` seconds per repetition
