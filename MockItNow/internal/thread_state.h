@@ -203,8 +203,14 @@ class CallFrameScope {
     f.mark = &token_;
     f.token = token;
     f.guard = guard_;
+    // One load per field, fenced: gcc otherwise copies these two adjacent
+    // pointers with one 16-byte load and a shuffle, and on Win64 that copy
+    // made a mocked call that reaches C++ cost twice as much (bench/win64,
+    // BM_ReplayStrict through the trampoline: 188 against 96 ns per call).
     f.running = ts_.running;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
     f.bypass = ts_.bypass;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
     f.pin = pin_;
     f.lock = nullptr;
   }

@@ -87,7 +87,7 @@ struct CountFailures : MockItNow::Reporter {
 };
 
 template <int (*F)(int)>
-double Replay(long n, bool fast) {
+double Replay(long n, bool fast, bool ordered = true) {
   CountFailures failures;
   MockItNow::Reporter* previous = MockItNow::SetReporter(&failures);
   double seconds = 0;
@@ -96,6 +96,7 @@ double Replay(long n, bool fast) {
     MockItNow::Mocker mocker;
     mocker.SetFastRedirect(fast);
     mocker.Register(F, "Subject");
+    mocker.SetOrdered(ordered);
     MOCKITNOW_RECORD {
       for (long i = 0; i < calls; ++i) F(static_cast<int>(i));
     }
@@ -116,6 +117,9 @@ double Replay(long n, bool fast) {
 double ReplayStrict(long n) { return Replay<&Subject_mocked>(n, false); }
 // The same through the fast redirect's entry (PATCHABLE, SetFastRedirect).
 double ReplayStrictFast(long n) { return Replay<&Subject_fast>(n, true); }
+// SetOrdered(false): no step is answered in place, every call takes the
+// whole path through the trampoline (Session::Select, Perform), as on Linux.
+double ReplayUnordered(long n) { return Replay<&Subject_mocked>(n, false, false); }
 
 double HippoMocksFree(long n) {
   MockRepository mocks;
@@ -143,6 +147,7 @@ int main(int argc, char** argv) {
       {"BM_MockedReturnFast", &MockedReturnFast},
       {"BM_ReplayStrict", &ReplayStrict},
       {"BM_ReplayStrictFast", &ReplayStrictFast},
+      {"BM_ReplayUnordered/10000", &ReplayUnordered},
       {"BM_HippoMocksFree", &HippoMocksFree},
   };
   for (Bench& b : benches) {  // calibrate: about `target` seconds per repetition
@@ -160,11 +165,11 @@ int main(int argc, char** argv) {
   const double hippo = Median(benches.back().ns);
   std::printf("Win64 (mingw-w64, under wine): median of %d repetitions, ratios from this run\n",
               reps);
-  std::printf("%-22s %10s %12s %22s\n", "benchmark", "ns/call", "x BM_Plain",
+  std::printf("%-24s %10s %12s %22s\n", "benchmark", "ns/call", "x BM_Plain",
               "x BM_HippoMocksFree");
   for (const Bench& b : benches) {
     const double m = Median(b.ns);
-    std::printf("%-22s %10.2f %12.2f %22.2f\n", b.name, m, m / plain, m / hippo);
+    std::printf("%-24s %10.2f %12.2f %22.2f\n", b.name, m, m / plain, m / hippo);
   }
   return g_ok ? 0 : 1;
 }
