@@ -161,10 +161,10 @@ class ArgMatcher {
   bool MatchesUnread(std::size_t index, const Registration* reg, std::string* why) const {
     if (kind_ == Kind::kAny) return true;
     if (why)
-      *why = Name(index) +
-             (kind_ == Kind::kUnknown ? " was not read when it was recorded: matching it "
-                                      : ": matching it ") +
-             NoArgsReason(reg);
+      *why = Cat({Name(index),
+                  kind_ == Kind::kUnknown ? " was not read when it was recorded: matching it "
+                                          : ": matching it ",
+                  NoArgsReason(reg)});
     return false;
   }
   // Takes the value from a recorded or direct call; types that can be neither
@@ -195,41 +195,39 @@ class ArgMatcher {
   static std::string TextDifference(const D& a, const D& b) {
     if constexpr (std::is_same_v<D, std::string> || std::is_same_v<D, std::string_view>) {
       if (a.size() > 512 || b.size() > 512)
-        return "; " + FirstDifference(a.data(), a.size(), b.data(), b.size());
+        return Cat({"; ", FirstDifference(a.data(), a.size(), b.data(), b.size())});
     } else if constexpr (kText) {
       if (a && b) {
         const std::size_t na = std::strlen(a), nb = std::strlen(b);
-        if (na > 512 || nb > 512) return "; " + FirstDifference(a, na, b, nb);
+        if (na > 512 || nb > 512) return Cat({"; ", FirstDifference(a, na, b, nb)});
       }
     }
     (void)a;
     (void)b;
     return "";
   }
-  static std::string Name(std::size_t index) {
-    return index == ~std::size_t{0} ? std::string("the object (this)")
-                                    : "argument " + std::to_string(index);
-  }
+  static std::string Name(std::size_t index) { return ArgumentName(index); }
   bool Matches(const D& actual, std::size_t index, const Registration* reg,
                std::string* why) const {
     switch (kind_) {
       case Kind::kAny:
         return true;
       case Kind::kUnknown:
-        if (why) *why = Name(index) + " was not read when it was recorded: matching it " +
-                        NoArgsReason(reg);
+        if (why)
+          *why = Cat({Name(index), " was not read when it was recorded: matching it ",
+                      NoArgsReason(reg)});
         return false;
       case Kind::kPred: {
         std::string explanation;
         if (pred_(actual, &explanation)) return true;
         if (why) {
           if (foreign_)
-            *why = Name(index) + " is " + PrintValue(actual) +
-                   (explanation.empty() ? "" : " (" + explanation + ")") +
-                   ", expected a value that " + desc_;
+            *why = Cat({Name(index), " is ", PrintValue(actual),
+                        explanation.empty() ? "" : " (", explanation,
+                        explanation.empty() ? "" : ")", ", expected a value that ", desc_});
           else
-            *why = Name(index) + " is " + PrintValue(actual) +
-                   ", which does not satisfy " + desc_;
+            *why = Cat({Name(index), " is ", PrintValue(actual), ", which does not satisfy ",
+                        desc_});
         }
         return false;
       }
@@ -238,15 +236,15 @@ class ArgMatcher {
           bool comparable = true;
           if (ValuesEqual<D>(*value_, actual, &comparable)) return true;
           if (why) {
-            if (!comparable)
-              *why = "argument " + std::to_string(index) + " has type " +
-                     Prettify(Demangle(typeid(D).name())) +
-                     ", which has no operator==: use IgnoreArg(" +
-                     std::to_string(index) + ") or MatchArg(" +
-                     std::to_string(index) + ", predicate)";
-            else
-              *why = Name(index) + " is " + PrintValue(actual) + ", expected " +
-                     PrintValue(*value_) + TextDifference(actual, *value_);
+            if (!comparable) {
+              const std::string i = std::to_string(index);
+              *why = Cat({"argument ", i, " has type ", Prettify(Demangle(typeid(D).name())),
+                          ", which has no operator==: use IgnoreArg(", i, ") or MatchArg(", i,
+                          ", predicate)"});
+            } else {
+              *why = Cat({Name(index), " is ", PrintValue(actual), ", expected ",
+                          PrintValue(*value_), TextDifference(actual, *value_)});
+            }
           }
           return false;
         }

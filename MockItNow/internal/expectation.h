@@ -60,9 +60,9 @@ class TypedExpectation
     static_assert(!std::is_void_v<R>, "MockItNow: Return() on a void function");
     if constexpr (!std::is_void_v<R>) {
       CheckReturnable<R, V>();
-      const std::string loss = LossOf<Decay<R>>(v, "the return type of " + reg_->name);
+      const std::string loss = LossOf<Decay<R>>(v, Cat({"the return type of ", reg_->name}));
       if (!loss.empty()) {
-        Usage("Return(): " + loss);
+        Usage(Cat({"Return(): ", loss}));
         return *this;
       }
       if constexpr (Returnable<R, V>()) ret_.Set(std::forward<V>(v));
@@ -91,10 +91,11 @@ class TypedExpectation
   TypedExpectation& SetArg(V v) {
     if constexpr (kOutPointer<Param<I>> || kOutReference<Param<I>>) {
       using U = std::remove_cv_t<OutPointee<Param<I>>>;
-      const std::string loss = LossOf<U>(
-          v, "what argument " + std::to_string(I) + " of " + reg_->name + " receives");
+      const std::string i = std::to_string(I);
+      const std::string loss =
+          LossOf<U>(v, Cat({"what argument ", i, " of ", reg_->name, " receives"}));
       if (!loss.empty()) {
-        Usage("SetArg<" + std::to_string(I) + ">: " + loss);
+        Usage(Cat({"SetArg<", i, ">: ", loss}));
         return *this;
       }
     }
@@ -108,59 +109,58 @@ class TypedExpectation
   // ----- ExpectationBase: actions -----
   void SetOutErased(std::size_t index, const std::any& value) override {
     if (!this->CheckIndex(index, "SetOut")) return;
+    const std::string i = std::to_string(index);
     ForIndex<kArity>(index, [&](auto I) {
       using T = Param<I>;
       if constexpr ((kOutPointer<T> || kOutReference<T>) &&
                     !IsComplete<OutPointee<T>>::value) {
-        this->Usage("SetOut(" + std::to_string(index) + "): argument " + std::to_string(index) +
-              " of " + this->reg_->name + " points to " + TypeName<OutPointee<T>>() +
-              ", an incomplete type: no value of it can be written (a pointer to "
-              "pointer, " + TypeName<OutPointee<T>>() + "**, can receive a pointer)");
+        const std::string pointee = TypeName<OutPointee<T>>();
+        this->Usage(Cat({"SetOut(", i, "): argument ", i, " of ", this->reg_->name,
+                         " points to ", pointee,
+                         ", an incomplete type: no value of it can be written (a pointer to "
+                         "pointer, ",
+                         pointee, "**, can receive a pointer)"}));
       } else if constexpr (kOutPointer<T> || kOutReference<T>) {
         using V = std::remove_cv_t<OutPointee<T>>;
         if constexpr (std::is_copy_constructible_v<V> && std::is_copy_assignable_v<V>) {
           std::string loss;
-          if (ConvertErased<V>(value,
-                               "what argument " + std::to_string(index) + " of " +
-                                   this->reg_->name + " receives",
+          if (ConvertErased<V>(value, Cat({"what argument ", i, " of ", this->reg_->name,
+                                           " receives"}),
                                &loss, [&](const V& v) { AddOut<I>(v); }))
             return;
           if (!loss.empty()) {
-            this->Usage("SetOut(" + std::to_string(index) + "): " + loss);
+            this->Usage(Cat({"SetOut(", i, "): ", loss}));
             return;
           }
         }
-        this->Usage("SetOut(" + std::to_string(index) + "): the value has type " +
-              Prettify(Demangle(value.type().name())) + " but argument " +
-              std::to_string(index) + " of " + this->reg_->name + " receives " +
-              Prettify(Demangle(typeid(V).name())));
+        this->Usage(Cat({"SetOut(", i, "): the value has type ",
+                         Prettify(Demangle(value.type().name())), " but argument ", i, " of ",
+                         this->reg_->name, " receives ", Prettify(Demangle(typeid(V).name()))}));
       } else {
-        this->Usage("SetOut(" + std::to_string(index) + "): argument " +
-              std::to_string(index) + " of " + this->reg_->name + " has type " +
-              TypeName<T>() +
-              ", not a pointer or reference to non-const: nothing can be written "
-              "through it");
+        this->Usage(Cat({"SetOut(", i, "): argument ", i, " of ", this->reg_->name,
+                         " has type ", TypeName<T>(),
+                         ", not a pointer or reference to non-const: nothing can be written "
+                         "through it"}));
       }
     });
   }
   void SetReturnErased(const std::any& value) override {
     if constexpr (std::is_void_v<R>) {
-      Usage("Return(): " + reg_->name + " returns void");
+      Usage(Cat({"Return(): ", reg_->name, " returns void"}));
     } else {
       using S = Decay<R>;
       if constexpr (kCopyable<S>) {
         std::string loss;
-        if (ConvertErased<S>(value, "the return type of " + reg_->name, &loss,
+        if (ConvertErased<S>(value, Cat({"the return type of ", reg_->name}), &loss,
                              [&](const S& v) { SetReturnCopy(v); }))
           return;
         if (!loss.empty()) {
-          Usage("Return(): " + loss);
+          Usage(Cat({"Return(): ", loss}));
           return;
         }
       }
-      Usage("Return(): the value has type " + Prettify(Demangle(value.type().name())) +
-            " but " + reg_->name + " returns " +
-            DeclaredTypeName<R>());
+      Usage(Cat({"Return(): the value has type ", Prettify(Demangle(value.type().name())),
+                 " but ", reg_->name, " returns ", DeclaredTypeName<R>()}));
     }
   }
   const std::type_info& ReturnType() const override { return typeid(TypeTag<R>); }
@@ -254,10 +254,10 @@ class TypedExpectation
   static constexpr bool kCanMakeUpResult =
       std::is_void_v<R> || (!std::is_reference_v<R> && std::is_default_constructible_v<R>);
   static std::string NoValueMessage(const Registration* reg) {
-    return "MockItNow: no return value is set for " + reg->name + ", which returns " +
-           DeclaredTypeName<R>() +
-           " (a reference or a type without a default constructor): use "
-           "EXPECT_RETURN(call, value) or Return(value)";
+    return Cat({"MockItNow: no return value is set for ", reg->name, ", which returns ",
+                DeclaredTypeName<R>(),
+                " (a reference or a type without a default constructor): use "
+                "EXPECT_RETURN(call, value) or Return(value)"});
   }
   // Spies count the call; their arguments stay empty ("not captured").
   void CountWithoutArgs() {
@@ -265,8 +265,8 @@ class TypedExpectation
   }
   R PerformWithoutArgs() {
     if (!outs_.empty()) {
-      Usage("writing out-parameters of " + reg_->name + " " + NoArgsReason(reg_) +
-            "; nothing was written");
+      Usage(Cat({"writing out-parameters of ", reg_->name, " ", NoArgsReason(reg_),
+                 "; nothing was written"}));
     }
     CountWithoutArgs();
     switch (action_) {
@@ -277,8 +277,8 @@ class TypedExpectation
           ArgsRef none;
           return invoke_(none);
         } else {
-          Usage("Invoke() on " + reg_->name + " " + NoArgsReason(reg_) +
-                "; the callable was not run");
+          Usage(Cat({"Invoke() on ", reg_->name, " ", NoArgsReason(reg_),
+                     "; the callable was not run"}));
           return Unanswered(reg_);
         }
       case ActionKind::kReturn:
@@ -322,7 +322,7 @@ class TypedExpectation
     } else {
       std::string msg = NoValueMessage(reg);
       if (args) {
-        reg->session->ReportUsage(msg + "; the real function ran instead",
+        reg->session->ReportUsage(Cat({msg, "; the real function ran instead"}),
                                   reg->loc.file.c_str(), reg->loc.line);
         return CallThrough(reg, *args);
       }
@@ -340,10 +340,9 @@ class TypedExpectation
       (void)reg;
       return R{};
     } else {
-      throw RecordAbort("MockItNow: " + reg->name + " returns " +
-                        DeclaredTypeName<R>() +
-                        ", which a RECORD call cannot make up: record it with "
-                        "EXPECT_RETURN(call, value)");
+      throw RecordAbort(Cat({"MockItNow: ", reg->name, " returns ", DeclaredTypeName<R>(),
+                             ", which a RECORD call cannot make up: record it with "
+                             "EXPECT_RETURN(call, value)"}));
     }
   }
 
@@ -408,8 +407,8 @@ class TypedExpectation
           auto* p = std::get<I + kThisSlot>(a);
           if (!p) {
             reg->session->ReportUsage(
-                "MockItNow: out-parameter " + std::to_string(index) + " of " +
-                    reg->name + " is null in this call; nothing was written",
+                Cat({"MockItNow: out-parameter ", std::to_string(index), " of ", reg->name,
+                     " is null in this call; nothing was written"}),
                 loc_.file.c_str(), loc_.line);
             return;
           }

@@ -62,10 +62,10 @@ class ArgsExpectation : public ExpectationBase {
       if constexpr (kBindable<Mm, D>) {
         matcher.SetBound(BindMatcher<D>(m, description));
       } else {
-        Usage("MatchArg(" + std::to_string(index) + "): argument " +
-              std::to_string(index) + " of " + reg_->name + " is " + TypeName<D>() +
-              ", which the matcher or predicate given (" +
-              Prettify(Demangle(typeid(Mm).name())) + ") cannot take");
+        const std::string i = std::to_string(index);
+        Usage(Cat({"MatchArg(", i, "): argument ", i, " of ", reg_->name, " is ",
+                   TypeName<D>(), ", which the matcher or predicate given (",
+                   Prettify(Demangle(typeid(Mm).name())), ") cannot take"}));
       }
     });
     return self();
@@ -96,8 +96,8 @@ class ArgsExpectation : public ExpectationBase {
     DescribeImpl(s, std::make_index_sequence<kCount>{});
     s += ")";
     if constexpr (IsMember) {
-      if (std::get<0>(matchers_).Describe() != "_")
-        s += " on object " + std::get<0>(matchers_).Describe();
+      const std::string object = std::get<0>(matchers_).Describe();
+      if (object != "_") s = Cat({s, " on object ", object});
     }
     return s;
   }
@@ -113,16 +113,17 @@ class ArgsExpectation : public ExpectationBase {
     ForIndex<kArity>(index, [&](auto I) {
       using D = Decay<Param<I>>;
       if constexpr (!IsComplete<D>::value) {
-        Usage("MatchArg(" + std::to_string(index) + "): argument " +
-              std::to_string(index) + " of " + reg_->name + " refers to " +
-              TypeName<D>() + ", an incomplete type: match it with "
-              "MOCKITNOW_EXPECT_CALL(...).With(MockItNow::Matches(predicate))");
+        const std::string i = std::to_string(index);
+        Usage(Cat({"MatchArg(", i, "): argument ", i, " of ", reg_->name, " refers to ",
+                   TypeName<D>(),
+                   ", an incomplete type: match it with "
+                   "MOCKITNOW_EXPECT_CALL(...).With(MockItNow::Matches(predicate))"}));
         return;
       } else if (*pred.type != typeid(D)) {
-        Usage("MatchArg(" + std::to_string(index) + "): the predicate takes " +
-              Prettify(Demangle(pred.type->name())) + " but argument " +
-              std::to_string(index) + " of " + reg_->name + " is " +
-              Prettify(Demangle(typeid(D).name())));
+        const std::string i = std::to_string(index);
+        Usage(Cat({"MatchArg(", i, "): the predicate takes ",
+                   Prettify(Demangle(pred.type->name())), " but argument ", i, " of ",
+                   reg_->name, " is ", Prettify(Demangle(typeid(D).name()))}));
         return;
       }
       auto fn = pred.fn;
@@ -141,15 +142,15 @@ class ArgsExpectation : public ExpectationBase {
     bool that = false;
     if (s->DropUntakenOutSlots(&that)) {
       if (that)
-        Usage("MockItNow::That() was given to a call before " + reg_->name +
-              " that was not recorded (a function that is not registered), or to a "
-              "parameter it cannot stand for (an rvalue reference): That(matcher) "
-              "stands for an argument of a recorded call");
+        Usage(Cat({"MockItNow::That() was given to a call before ", reg_->name,
+                   " that was not recorded (a function that is not registered), or to a "
+                   "parameter it cannot stand for (an rvalue reference): That(matcher) "
+                   "stands for an argument of a recorded call"}));
       else
-        Usage("MockItNow::Out() was given to a parameter of " + reg_->name +
-              " taken by value (or to a call before it that was not recorded); Out() "
-              "stands for an out-parameter, a pointer or non-const reference the "
-              "call writes through: pass the value itself to expect it");
+        Usage(Cat({"MockItNow::Out() was given to a parameter of ", reg_->name,
+                   " taken by value (or to a call before it that was not recorded); Out() "
+                   "stands for an out-parameter, a pointer or non-const reference the "
+                   "call writes through: pass the value itself to expect it"}));
     }
   }
 
@@ -187,8 +188,8 @@ class ArgsExpectation : public ExpectationBase {
   void Usage(const std::string& msg) { ReportUsage(msg); }
   bool CheckIndex(std::size_t index, const char* what) {
     if (index < kArity) return true;
-    Usage(std::string(what) + "(" + std::to_string(index) + "): " + reg_->name +
-          " has " + std::to_string(kArity) + " argument(s), numbered from 0");
+    Usage(Cat({what, "(", std::to_string(index), "): ", reg_->name, " has ",
+               std::to_string(kArity), " argument(s), numbered from 0"}));
     return false;
   }
 
@@ -288,11 +289,11 @@ class ArgsExpectation : public ExpectationBase {
       slot = s->FindThatByValue(static_cast<const void*>(std::addressof(arg)), typeid(D),
                                 kAlone, &ambiguous);
       if (ambiguous) {
-        Usage("MockItNow::That() was given to one of several parameters of " +
-              reg_->name + " taken by value as " + TypeName<D>() +
-              ", and which one cannot be told (a value of that type cannot be "
-              "marked): match them with MOCKITNOW_EXPECT_CALL(...).With(...) or "
-              "LAST_CALL().MatchArg(index, ...)");
+        Usage(Cat({"MockItNow::That() was given to one of several parameters of ",
+                   reg_->name, " taken by value as ", TypeName<D>(),
+                   ", and which one cannot be told (a value of that type cannot be "
+                   "marked): match them with MOCKITNOW_EXPECT_CALL(...).With(...) or "
+                   "LAST_CALL().MatchArg(index, ...)"}));
         return true;
       }
     }

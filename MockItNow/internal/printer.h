@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <memory>
@@ -46,6 +47,13 @@ std::string PrintPointer(const void* p);
 // asks for typeid of a pointer to it, which is valid where typeid of the
 // class itself is not.
 std::string PrettyTypeName(const std::type_info& type);
+// The parts joined, out of line: what every message of the typed layer is
+// built with, so that a template instantiated per signature holds one call
+// instead of a chain of inlined std::string operator+ (most of its code).
+//   Cat({"argument ", std::to_string(i), " is ", PrintValue(v)})
+std::string Cat(std::initializer_list<std::string_view> parts);
+// "argument 2", or "the object (this)" for index ~0.
+std::string ArgumentName(std::size_t index);
 
 // Whether T's definition is visible here (opaque handles are not).
 template <class T, class = void>

@@ -141,11 +141,11 @@ std::string LossText(const V& v, const std::string& target) {
     return std::string();  // not judged: KeepsValue is true for such pairs
   } else {
     const bool defined = ConversionDefined<T>(v);  // else there is no value to show
-    return "the value " + PrintValue(v) + " (" + TypeName<V>() + ") " +
-           (defined ? "would become " + PrintValue(static_cast<T>(v)) + " as "
-                    : std::string("does not fit in ")) +
-           TypeName<T>() + ", " + target +
-           ": give a value of that type (a cast says the change is meant)";
+    return Cat({"the value ", PrintValue(v), " (", TypeName<V>(), ") ",
+                defined ? "would become " : "does not fit in ",
+                defined ? PrintValue(static_cast<T>(v)) : std::string(), defined ? " as " : "",
+                TypeName<T>(), ", ", target,
+                ": give a value of that type (a cast says the change is meant)"});
   }
 }
 

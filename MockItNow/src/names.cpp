@@ -186,6 +186,20 @@ std::string PrintPointer(const void* p) {
   return buf;
 }
 
+std::string Cat(std::initializer_list<std::string_view> parts) {
+  std::size_t n = 0;
+  for (std::string_view part : parts) n += part.size();
+  std::string s;
+  s.reserve(n);
+  for (std::string_view part : parts) s.append(part.data(), part.size());
+  return s;
+}
+
+std::string ArgumentName(std::size_t index) {
+  return index == ~std::size_t{0} ? std::string("the object (this)")
+                                  : "argument " + std::to_string(index);
+}
+
 std::string PrettyTypeName(const std::type_info& type) {
   return Prettify(Demangle(type.name()));
 }
