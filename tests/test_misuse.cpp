@@ -1,10 +1,14 @@
 // Misuse gets a clear error, never a crash or a silently wrong mock.
+#include <any>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "cut/basics.h"
 #include "test_support.h"
@@ -519,4 +523,102 @@ TEST(Misuse, KeepsValueJudgesEveryArithmeticPair) {
   EXPECT_FALSE(KeepsValue<double>(9007199254740993LL));
   EXPECT_TRUE(KeepsValue<double>(9007199254740992LL));
   EXPECT_FALSE(KeepsValue<float>(9223372036854775807LL));
+}
+
+// AnyToArithmetic<T> (what an untyped handle's value goes through: EXPECT_RETURN,
+// LAST_CALL().SetOut) judges a value read out of a std::any at run time
+// (ErasedNumber). It must decide exactly as KeepsValue<T>(v) does for the
+// type the value came as, give the same value, and the same LossText.
+namespace {
+template <class V>
+std::vector<V> ValuesOf() {
+  const long double c[] = {0.0L, 1.0L, -1.0L, 2.0L, 0.5L, -0.5L, 2.5L, 127.0L, 128.0L, -129.0L,
+                           255.0L, 256.0L, 65535.0L, 65536.0L, 2147483647.0L, 2147483648.0L,
+                           -2147483649.0L, 4294967295.0L, 4294967296.0L, 9007199254740993.0L,
+                           9.3e18L, 9223372036854775807.0L, -9223372036854775808.0L,
+                           18446744073709551615.0L, 18446744073709551616.0L, 1e30L, 1e300L,
+                           3.4e38L, 3.5e38L, 0.1L};
+  std::vector<V> out;
+  for (long double x : c) {
+    if constexpr (std::is_same_v<V, bool>) {
+      if (x == 0 || x == 1) out.push_back(x != 0);
+    } else if constexpr (std::is_integral_v<V>) {
+      if (x == std::trunc(x) && x >= static_cast<long double>(std::numeric_limits<V>::lowest()) &&
+          x <= static_cast<long double>(std::numeric_limits<V>::max()))
+        out.push_back(static_cast<V>(x));
+    } else if (std::fabs(x) <= static_cast<long double>(std::numeric_limits<V>::max())) {
+      out.push_back(static_cast<V>(x));
+    }
+  }
+  if constexpr (std::is_integral_v<V> && !std::is_same_v<V, bool>) {
+    out.push_back(std::numeric_limits<V>::lowest());
+    out.push_back(std::numeric_limits<V>::max());
+  }
+  if constexpr (std::is_floating_point_v<V>) {
+    out.push_back(std::numeric_limits<V>::quiet_NaN());
+    out.push_back(std::numeric_limits<V>::infinity());
+    out.push_back(-std::numeric_limits<V>::infinity());
+    out.push_back(-0.0f);
+    out.push_back(std::numeric_limits<V>::max());
+  }
+  return out;
+}
+template <class T>
+bool SameValue(T a, T b) {
+  if constexpr (std::is_floating_point_v<T>)
+    if (std::isnan(a)) return std::isnan(b);
+  return a == b;
+}
+template <class T, class V>
+int CompareErasedAs() {
+  using MockItNow::internal::AnyToArithmetic;
+  using MockItNow::internal::KeepsValue;
+  using MockItNow::internal::LossText;
+  int checked = 0;
+  for (V v : ValuesOf<V>()) {
+    T out{};
+    std::string loss;
+    const bool took = AnyToArithmetic<T>(std::any(v), &out, &loss, "the target");
+    const bool keeps = KeepsValue<T>(v);
+    EXPECT_EQ(took, keeps) << MockItNow::internal::PrintValue(v) << " ("
+                           << MockItNow::internal::TypeName<V>() << ") as "
+                           << MockItNow::internal::TypeName<T>();
+    if (keeps && took) {
+      EXPECT_TRUE(SameValue(out, static_cast<T>(v)))
+          << MockItNow::internal::PrintValue(v) << " as " << MockItNow::internal::TypeName<T>();
+    } else if (!keeps && !took) {
+      EXPECT_EQ(loss, LossText<T>(v, "the target"));
+    }
+    ++checked;
+  }
+  return checked;
+}
+template <class T>
+int CompareErasedFromEveryType() {
+  return CompareErasedAs<T, int>() + CompareErasedAs<T, unsigned>() +
+         CompareErasedAs<T, long>() + CompareErasedAs<T, unsigned long>() +
+         CompareErasedAs<T, long long>() + CompareErasedAs<T, unsigned long long>() +
+         CompareErasedAs<T, double>() + CompareErasedAs<T, float>() +
+         CompareErasedAs<T, bool>() + CompareErasedAs<T, char>();
+}
+}  // namespace
+
+TEST(Misuse, AnErasedNumberIsJudgedAsKeepsValueJudgesItsType) {
+  int checked = 0;
+  checked += CompareErasedFromEveryType<bool>();
+  checked += CompareErasedFromEveryType<char>();
+  checked += CompareErasedFromEveryType<signed char>();
+  checked += CompareErasedFromEveryType<unsigned char>();
+  checked += CompareErasedFromEveryType<short>();
+  checked += CompareErasedFromEveryType<unsigned short>();
+  checked += CompareErasedFromEveryType<int>();
+  checked += CompareErasedFromEveryType<unsigned>();
+  checked += CompareErasedFromEveryType<long>();
+  checked += CompareErasedFromEveryType<unsigned long>();
+  checked += CompareErasedFromEveryType<long long>();
+  checked += CompareErasedFromEveryType<unsigned long long>();
+  checked += CompareErasedFromEveryType<float>();
+  checked += CompareErasedFromEveryType<double>();
+  checked += CompareErasedFromEveryType<long double>();
+  EXPECT_GT(checked, 15 * 150);  // every pair saw values
 }

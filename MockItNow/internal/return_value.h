@@ -8,11 +8,13 @@
 
 #include <any>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <typeinfo>
 #include <utility>
 
 #include "MockItNow/internal/printer.h"
@@ -158,6 +160,86 @@ std::string LossOf(const V& v, const std::string& target) {
   return LossText<T>(v, target);
 }
 
+// An arithmetic value of one of the common types (int, unsigned, long,
+// unsigned long, long long, unsigned long long, double, float, bool, char)
+// read out of a std::any, kept exactly: an integer as its 64-bit value, a
+// float or double as a double (a float widens exactly), with the type it
+// came as. What AnyToArithmetic<T> judges, so that each T instantiates one
+// judgement instead of one per type a value can come as. (names.cpp)
+struct ErasedNumber {
+  enum Kind : unsigned char { kSigned, kUnsigned, kFloating } kind = kSigned;
+  std::int64_t i = 0;     // kSigned
+  std::uint64_t u = 0;    // kUnsigned (bool too)
+  double f = 0;           // kFloating
+  int digits = 0;         // std::numeric_limits<type>::digits, for an integer
+  const std::type_info* type = nullptr;
+};
+// False if `a` holds none of the common arithmetic types.
+bool ReadNumber(const std::any& a, ErasedNumber* n);
+// "the value 2.9 (double) ", as LossText begins for the type it came as.
+std::string NumberText(const ErasedNumber& n);
+
+// n converted to T as static_cast from the type it came as would.
+template <class T>
+T NumberAs(const ErasedNumber& n) {
+  switch (n.kind) {
+    case ErasedNumber::kSigned:
+      return static_cast<T>(n.i);
+    case ErasedNumber::kUnsigned:
+      return static_cast<T>(n.u);
+    case ErasedNumber::kFloating:
+      break;
+  }
+  return static_cast<T>(n.f);
+}
+
+// KeepsValue<T>(v) for the value n stands for, case by case as there.
+template <class T>
+bool NumberKeepsValue(const ErasedNumber& n) {
+  if (*n.type == typeid(T) || *n.type == typeid(bool)) return true;
+  if constexpr (std::is_same_v<T, bool>) {
+    return n.kind == ErasedNumber::kFloating ? (n.f == 0 || n.f == 1)
+           : n.kind == ErasedNumber::kSigned ? (n.i == 0 || n.i == 1)
+                                             : n.u <= 1;
+  } else if constexpr (std::is_floating_point_v<T>) {
+    if (n.kind == ErasedNumber::kFloating)  // a float into T always keeps it
+      return *n.type == typeid(float) || sizeof(T) >= sizeof(double) ||
+             ConversionDefined<T>(n.f);
+    // integer into floating: exact, and back again within the integer's range
+    const T t = NumberAs<T>(n);
+    const T lowest = n.kind == ErasedNumber::kSigned ? -std::ldexp(T(1), n.digits) : T(0);
+    if (!(t >= lowest && t < std::ldexp(T(1), n.digits))) return false;
+    return n.kind == ErasedNumber::kSigned ? static_cast<std::int64_t>(t) == n.i
+                                           : static_cast<std::uint64_t>(t) == n.u;
+  } else {  // into an integer: the value itself within T's range
+    using L = std::numeric_limits<T>;
+    switch (n.kind) {
+      case ErasedNumber::kFloating:
+        return std::trunc(n.f) == n.f && ConversionDefined<T>(n.f);
+      case ErasedNumber::kSigned:
+        if constexpr (std::is_signed_v<T>)
+          return n.i >= static_cast<std::int64_t>(L::lowest()) &&
+                 n.i <= static_cast<std::int64_t>(L::max());
+        else
+          return n.i >= 0 && static_cast<std::uint64_t>(n.i) <= L::max();
+      case ErasedNumber::kUnsigned:
+        return n.u <= static_cast<std::uint64_t>(L::max());
+    }
+    return false;
+  }
+}
+
+// LossOf<T>(v, target) for the value n stands for.
+template <class T>
+std::string NumberLoss(const ErasedNumber& n, const std::string& target) {
+  if (NumberKeepsValue<T>(n)) return std::string();
+  const bool defined = n.kind != ErasedNumber::kFloating || ConversionDefined<T>(n.f);
+  return Cat({NumberText(n), defined ? "would become " : "does not fit in ",
+              defined ? PrintValue(NumberAs<T>(n)) : std::string(), defined ? " as " : "",
+              TypeName<T>(), ", ", target,
+              ": give a value of that type (a cast says the change is meant)"});
+}
+
 // Tries to read an arithmetic value of any common type out of `a` as T. A
 // value that T cannot hold unchanged is refused with `*loss` set (the caller
 // reports it, naming what receives it as `target`).
@@ -165,32 +247,20 @@ template <class T>
 bool AnyToArithmetic(const std::any& a, T* out, std::string* loss = nullptr,
                      const std::string& target = std::string()) {
   if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
-#define MOCKITNOW_TRY_(U)                                            \
-  if (auto* p = std::any_cast<U>(&a)) {                              \
-    if constexpr (std::is_arithmetic_v<T>) {                         \
-      if (loss && !(*loss = LossOf<T>(*p, target)).empty())          \
-        return false;                                                \
-    }                                                                \
-    *out = static_cast<T>(*p);                                       \
-    return true;                                                     \
-  }
-    MOCKITNOW_TRY_(int)
-    MOCKITNOW_TRY_(unsigned)
-    MOCKITNOW_TRY_(long)
-    MOCKITNOW_TRY_(unsigned long)
-    MOCKITNOW_TRY_(long long)
-    MOCKITNOW_TRY_(unsigned long long)
-    MOCKITNOW_TRY_(double)
-    MOCKITNOW_TRY_(float)
-    MOCKITNOW_TRY_(bool)
-    MOCKITNOW_TRY_(char)
-#undef MOCKITNOW_TRY_
+    ErasedNumber n;
+    if (!ReadNumber(a, &n)) return false;
+    if constexpr (std::is_arithmetic_v<T>) {
+      if (loss && !(*loss = NumberLoss<T>(n, target)).empty()) return false;
+    }
+    *out = NumberAs<T>(n);
+    return true;
   }
   (void)a;
   (void)out;
+  (void)loss;
+  (void)target;
   return false;
 }
-
 
 // Reads a value of type V out of a type-erased one, as the untyped handle
 // (LAST_CALL(), Out slots) gives it: V itself, a C string for a type built

@@ -3,6 +3,9 @@
 #include <cxxabi.h>
 
 #include <algorithm>
+#include <any>
+#include <limits>
+#include <typeinfo>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -193,6 +196,53 @@ std::string Cat(std::initializer_list<std::string_view> parts) {
   s.reserve(n);
   for (std::string_view part : parts) s.append(part.data(), part.size());
   return s;
+}
+
+namespace {
+template <class U>
+bool TakeNumber(const std::any& a, ErasedNumber* n) {
+  const U* p = std::any_cast<U>(&a);
+  if (!p) return false;
+  n->type = &typeid(U);
+  if constexpr (std::is_floating_point_v<U>) {
+    n->kind = ErasedNumber::kFloating;
+    n->f = static_cast<double>(*p);
+  } else if constexpr (std::is_signed_v<U>) {
+    n->kind = ErasedNumber::kSigned;
+    n->i = static_cast<std::int64_t>(*p);
+    n->digits = std::numeric_limits<U>::digits;
+  } else {
+    n->kind = ErasedNumber::kUnsigned;
+    n->u = static_cast<std::uint64_t>(*p);
+    n->digits = std::numeric_limits<U>::digits;
+  }
+  return true;
+}
+template <class U>
+std::string NumberTextAs(const ErasedNumber& n) {
+  return Cat({"the value ", PrintValue(NumberAs<U>(n)), " (", TypeName<U>(), ") "});
+}
+}  // namespace
+
+bool ReadNumber(const std::any& a, ErasedNumber* n) {
+  return TakeNumber<int>(a, n) || TakeNumber<unsigned>(a, n) || TakeNumber<long>(a, n) ||
+         TakeNumber<unsigned long>(a, n) || TakeNumber<long long>(a, n) ||
+         TakeNumber<unsigned long long>(a, n) || TakeNumber<double>(a, n) ||
+         TakeNumber<float>(a, n) || TakeNumber<bool>(a, n) || TakeNumber<char>(a, n);
+}
+
+std::string NumberText(const ErasedNumber& n) {
+  const std::type_info& t = *n.type;
+  if (t == typeid(int)) return NumberTextAs<int>(n);
+  if (t == typeid(unsigned)) return NumberTextAs<unsigned>(n);
+  if (t == typeid(long)) return NumberTextAs<long>(n);
+  if (t == typeid(unsigned long)) return NumberTextAs<unsigned long>(n);
+  if (t == typeid(long long)) return NumberTextAs<long long>(n);
+  if (t == typeid(unsigned long long)) return NumberTextAs<unsigned long long>(n);
+  if (t == typeid(double)) return NumberTextAs<double>(n);
+  if (t == typeid(float)) return NumberTextAs<float>(n);
+  if (t == typeid(bool)) return NumberTextAs<bool>(n);
+  return NumberTextAs<char>(n);
 }
 
 std::string ArgumentName(std::size_t index) {
