@@ -203,10 +203,11 @@ class CallFrameScope {
     f.mark = &token_;
     f.token = token;
     f.guard = guard_;
-    // One load per field, fenced: gcc otherwise copies these two adjacent
-    // pointers with one 16-byte load and a shuffle, and on Win64 that copy
-    // made a mocked call that reaches C++ cost twice as much (bench/win64,
-    // BM_ReplayStrict through the trampoline: 188 against 96 ns per call).
+    // One load per field, fenced, as PopHandoff reads the hand-off: gcc
+    // otherwise copies these two adjacent pointers with one 16-byte load and
+    // a shuffle, which made every call that reaches C++ 2.3-3.3x dearer on
+    // an AMD family 25 host, Linux and Win64 alike (docs/performance.md,
+    // where a mocked call's nanoseconds go, item 6).
     f.running = ts_.running;
     std::atomic_signal_fence(std::memory_order_seq_cst);
     f.bypass = ts_.bypass;
