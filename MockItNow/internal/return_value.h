@@ -172,8 +172,31 @@ struct ErasedNumber {
   std::uint64_t u = 0;    // kUnsigned (bool too)
   double f = 0;           // kFloating
   int digits = 0;         // std::numeric_limits<type>::digits, for an integer
-  const std::type_info* type = nullptr;
+  // The type it came as. An enumerator, not a std::type_info: comparing
+  // type_infos out of line breaks clang's links against mingw's libstdc++
+  // (its inline operator== collides with the library's own).
+  enum Type : unsigned char {
+    kInt, kUnsignedInt, kLong, kUnsignedLong, kLongLong, kUnsignedLongLong,
+    kDouble, kFloat, kBool, kChar, kOther
+  } type = kOther;
 };
+
+// The ErasedNumber::Type of T; kOther for a type ReadNumber does not read.
+template <class T>
+constexpr ErasedNumber::Type ErasedTypeOf() {
+  using E = ErasedNumber;
+  if constexpr (std::is_same_v<T, int>) return E::kInt;
+  else if constexpr (std::is_same_v<T, unsigned>) return E::kUnsignedInt;
+  else if constexpr (std::is_same_v<T, long>) return E::kLong;
+  else if constexpr (std::is_same_v<T, unsigned long>) return E::kUnsignedLong;
+  else if constexpr (std::is_same_v<T, long long>) return E::kLongLong;
+  else if constexpr (std::is_same_v<T, unsigned long long>) return E::kUnsignedLongLong;
+  else if constexpr (std::is_same_v<T, double>) return E::kDouble;
+  else if constexpr (std::is_same_v<T, float>) return E::kFloat;
+  else if constexpr (std::is_same_v<T, bool>) return E::kBool;
+  else if constexpr (std::is_same_v<T, char>) return E::kChar;
+  else return E::kOther;
+}
 // False if `a` holds none of the common arithmetic types.
 bool ReadNumber(const std::any& a, ErasedNumber* n);
 // "the value 2.9 (double) ", as LossText begins for the type it came as.
@@ -196,14 +219,14 @@ T NumberAs(const ErasedNumber& n) {
 // KeepsValue<T>(v) for the value n stands for, case by case as there.
 template <class T>
 bool NumberKeepsValue(const ErasedNumber& n) {
-  if (*n.type == typeid(T) || *n.type == typeid(bool)) return true;
+  if (n.type == ErasedTypeOf<T>() || n.type == ErasedNumber::kBool) return true;
   if constexpr (std::is_same_v<T, bool>) {
     return n.kind == ErasedNumber::kFloating ? (n.f == 0 || n.f == 1)
            : n.kind == ErasedNumber::kSigned ? (n.i == 0 || n.i == 1)
                                              : n.u <= 1;
   } else if constexpr (std::is_floating_point_v<T>) {
     if (n.kind == ErasedNumber::kFloating)  // a float into T always keeps it
-      return *n.type == typeid(float) || sizeof(T) >= sizeof(double) ||
+      return n.type == ErasedNumber::kFloat || sizeof(T) >= sizeof(double) ||
              ConversionDefined<T>(n.f);
     // integer into floating: exact, and back again within the integer's range
     const T t = NumberAs<T>(n);

@@ -203,7 +203,7 @@ template <class U>
 bool TakeNumber(const std::any& a, ErasedNumber* n) {
   const U* p = std::any_cast<U>(&a);
   if (!p) return false;
-  n->type = &typeid(U);
+  n->type = ErasedTypeOf<U>();
   if constexpr (std::is_floating_point_v<U>) {
     n->kind = ErasedNumber::kFloating;
     n->f = static_cast<double>(*p);
@@ -232,16 +232,19 @@ bool ReadNumber(const std::any& a, ErasedNumber* n) {
 }
 
 std::string NumberText(const ErasedNumber& n) {
-  const std::type_info& t = *n.type;
-  if (t == typeid(int)) return NumberTextAs<int>(n);
-  if (t == typeid(unsigned)) return NumberTextAs<unsigned>(n);
-  if (t == typeid(long)) return NumberTextAs<long>(n);
-  if (t == typeid(unsigned long)) return NumberTextAs<unsigned long>(n);
-  if (t == typeid(long long)) return NumberTextAs<long long>(n);
-  if (t == typeid(unsigned long long)) return NumberTextAs<unsigned long long>(n);
-  if (t == typeid(double)) return NumberTextAs<double>(n);
-  if (t == typeid(float)) return NumberTextAs<float>(n);
-  if (t == typeid(bool)) return NumberTextAs<bool>(n);
+  switch (n.type) {
+    case ErasedNumber::kInt: return NumberTextAs<int>(n);
+    case ErasedNumber::kUnsignedInt: return NumberTextAs<unsigned>(n);
+    case ErasedNumber::kLong: return NumberTextAs<long>(n);
+    case ErasedNumber::kUnsignedLong: return NumberTextAs<unsigned long>(n);
+    case ErasedNumber::kLongLong: return NumberTextAs<long long>(n);
+    case ErasedNumber::kUnsignedLongLong: return NumberTextAs<unsigned long long>(n);
+    case ErasedNumber::kDouble: return NumberTextAs<double>(n);
+    case ErasedNumber::kFloat: return NumberTextAs<float>(n);
+    case ErasedNumber::kBool: return NumberTextAs<bool>(n);
+    case ErasedNumber::kChar:
+    case ErasedNumber::kOther: break;
+  }
   return NumberTextAs<char>(n);
 }
 
