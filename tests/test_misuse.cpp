@@ -525,6 +525,31 @@ TEST(Misuse, KeepsValueJudgesEveryArithmeticPair) {
   EXPECT_FALSE(KeepsValue<float>(9223372036854775807LL));
 }
 
+// The same judgements on values only known at run time. Constants are folded
+// exactly by the compiler; a value from memory goes through the FPU, and on
+// i386 the x87 unit keeps a cast's result at 80 bits unless it is stored:
+// there 2147483647 "fitted" a float at -O2 while it becomes 2147483648.
+TEST(Misuse, KeepsValueRoundsIntegersIntoFloatingAtRunTime) {
+  using MockItNow::internal::KeepsValue;
+  volatile int int_max = 2147483647;
+  volatile unsigned uint_max = 4294967295u;
+  volatile int two_24_plus_1 = 16777217;
+  volatile int two_24 = 16777216;
+  volatile long long two_53_plus_1 = 9007199254740993LL;
+  volatile long long two_53 = 9007199254740992LL;
+  EXPECT_FALSE(KeepsValue<float>(int_max + 0));
+  EXPECT_FALSE(KeepsValue<float>(uint_max + 0));
+  EXPECT_FALSE(KeepsValue<float>(two_24_plus_1 + 0));
+  EXPECT_TRUE(KeepsValue<float>(two_24 + 0));
+  EXPECT_FALSE(KeepsValue<double>(two_53_plus_1 + 0));
+  EXPECT_TRUE(KeepsValue<double>(two_53 + 0));
+  EXPECT_TRUE(KeepsValue<double>(int_max + 0));
+  // and what a test sees: DefaultReturn of such a value is refused
+  std::string loss = MockItNow::internal::LossOf<float>(int_max + 0, "the return type");
+  EXPECT_NE(loss.find("2147483647 (int) would become 2.14748365e+09 as float"), std::string::npos)
+      << loss;
+}
+
 // AnyToArithmetic<T> (what an untyped handle's value goes through: EXPECT_RETURN,
 // LAST_CALL().SetOut) judges a value read out of a std::any at run time
 // (ErasedNumber). It must decide exactly as KeepsValue<T>(v) does for the

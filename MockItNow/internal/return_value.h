@@ -87,6 +87,20 @@ struct ReturnHolder<void> {
   bool Has() const { return false; }
 };
 
+// x as a T in memory. i386's x87 unit keeps a float or double at 80 bits
+// in its registers even across a cast (gcc before 13 has no
+// -fexcess-precision=standard for C++), so 2147483647 cast to float still
+// compares equal to 2147483647 at -O2; the store is what rounds it.
+template <class T>
+T RoundedTo(T x) {
+  if constexpr (std::is_floating_point_v<T>) {
+    volatile T stored = x;
+    return stored;
+  } else {
+    return x;
+  }
+}
+
 // Whether converting the arithmetic value v to T is defined at all: floating
 // into floating within T's range (or infinite); floating into integer when
 // the truncated value is in T's range (NaN never). The bounds are exact in V
@@ -124,7 +138,7 @@ bool KeepsValue(const V& v) {
   } else if constexpr (std::is_floating_point_v<V>) {  // floating into integer
     return std::trunc(v) == v && ConversionDefined<T>(v);
   } else if constexpr (std::is_floating_point_v<T>) {  // integer into floating
-    const T t = static_cast<T>(v);
+    const T t = RoundedTo<T>(static_cast<T>(v));
     return t >= static_cast<T>(std::numeric_limits<V>::lowest()) &&
            t < std::ldexp(T(1), std::numeric_limits<V>::digits) && static_cast<V>(t) == v;
   } else {  // integer into integer
@@ -229,7 +243,7 @@ bool NumberKeepsValue(const ErasedNumber& n) {
       return n.type == ErasedNumber::kFloat || sizeof(T) >= sizeof(double) ||
              ConversionDefined<T>(n.f);
     // integer into floating: exact, and back again within the integer's range
-    const T t = NumberAs<T>(n);
+    const T t = RoundedTo<T>(NumberAs<T>(n));
     const T lowest = n.kind == ErasedNumber::kSigned ? -std::ldexp(T(1), n.digits) : T(0);
     if (!(t >= lowest && t < std::ldexp(T(1), n.digits))) return false;
     return n.kind == ErasedNumber::kSigned ? static_cast<std::int64_t>(t) == n.i
